@@ -185,6 +185,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let back = Table::from_bytes([&parts[0], &parts[1], &parts[2]])?;
     assert_eq!(back, table);
     let scale = back.scale().to_vec();
+    let xy = back.xy_nodes().to_vec();
     let n = resolution;
     let (mut node_max, mut node_sum, mut node_worst) = (0.0f64, 0.0, [0.0; 3]);
     for l in 0..3 {
@@ -194,8 +195,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     let z = zk as f64;
                     let mut c = [0.0; 3];
                     c[l] = z;
-                    c[(l + 1) % 3] = i as f64 / (n - 1) as f64 * z;
-                    c[(l + 2) % 3] = jj as f64 / (n - 1) as f64 * z;
+                    c[(l + 1) % 3] = xy[i] as f64 * z;
+                    c[(l + 2) % 3] = xy[jj] as f64 * z;
                     let node = back.node(l, k, jj, i).map(f64::from);
                     let e = fitter.delta_e(&Coefficients::from_normalised(node), c);
                     node_sum += e;

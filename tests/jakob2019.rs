@@ -111,9 +111,9 @@ fn embedded_table_is_the_documented_format() {
     assert_eq!(t.scale()[63], 1.0);
     for l in 0..3 {
         let bytes = t.part_to_bytes(l);
-        assert_eq!(bytes.len(), 20 + 4 * 64 + 12 * 64 * 64 * 64);
+        assert_eq!(bytes.len(), 20 + 8 * 64 + 12 * 64 * 64 * 64);
         assert!(bytes.len() < 5 * 1024 * 1024);
-        assert_eq!(&bytes[0..4], b"PJH1");
+        assert_eq!(&bytes[0..4], b"PJH2");
     }
     // A few nodes re-fitted from scratch agree with the table's colour.
     let f = Fitter::new(srgb()).unwrap();
@@ -126,8 +126,8 @@ fn embedded_table_is_the_documented_format() {
         let z = t.scale()[k] as f64;
         let mut c = [0.0; 3];
         c[l] = z;
-        c[(l + 1) % 3] = i as f64 / 63.0 * z;
-        c[(l + 2) % 3] = j as f64 / 63.0 * z;
+        c[(l + 1) % 3] = t.xy_nodes()[i] as f64 * z;
+        c[(l + 2) % 3] = t.xy_nodes()[j] as f64 * z;
         let node = Coefficients::from_normalised(t.node(l, k, j, i).map(f64::from));
         assert!(f.delta_e(&node, c) < 1e-3, "node {l} {k} {j} {i}");
     }
@@ -169,8 +169,8 @@ fn round_trip_over_the_srgb_cube_via_the_table() {
          {over} of {} above 0.01; table + refinement: max {max_refined:.2e}",
         points.len()
     );
-    // Tricubic interpolation at resolution 64 meets issue 4's target
-    // (measured: max 0.0019, mean 7.2e-5; see the module docs).
+    // On the grid, tricubic interpolation at resolution 64 meets issue 4's
+    // target (measured: max 4.3e-3, mean 8.4e-5; see the module docs).
     assert!(max <= 0.01, "max {max}");
     assert!(over == 0, "{over} above 0.01");
     assert!(mean < 2e-4, "mean {mean}");
@@ -179,6 +179,42 @@ fn round_trip_over_the_srgb_cube_via_the_table() {
     for v in [0.0, 0.01, 0.18, 0.5, 0.9, 1.0] {
         assert!(j.recover([v; 3]).delta_e < 1e-3, "grey {v}");
     }
+}
+
+/// Off the grid: random colours inside the cube, half of them pushed towards
+/// black and towards saturation (each channel to a random power 1…5), where
+/// the table is weakest.  Measured over 200 000 such colours: max 0.016,
+/// 0.02 % above issue 4's 0.01 (all with a channel under 1 % of the
+/// largest) — the target is *not* met everywhere; this guards the measured
+/// level (before the non-uniform x, y nodes and the R / z interpolation the
+/// worst was 3.1).
+#[test]
+fn round_trip_at_random_inside_the_cube() {
+    let j = Jakob2019::srgb();
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let n = 20_000;
+    let (mut max, mut over, mut worst) = (0.0f64, 0usize, [0.0; 3]);
+    for i in 0..n {
+        let c = [next(), next(), next()];
+        let p = if i % 2 == 0 { 1.0 } else { 1.0 + 4.0 * next() };
+        let c = c.map(|v| v.powf(p));
+        let e = j.recover(c).delta_e;
+        assert!(e.is_finite(), "{c:?}");
+        if e > max {
+            max = e;
+            worst = c;
+        }
+        over += (e > 0.01) as usize;
+    }
+    println!("{n} random in-cube colours: ΔE2000 max {max:.4} at {worst:?}, {over} above 0.01");
+    assert!(max < 0.02, "max {max} at {worst:?}");
+    assert!(over * 1000 < n, "{over} of {n} above 0.01");
 }
 
 fn bt2020_in_srgb(rgb2020: [f64; 3]) -> [f64; 3] {

@@ -76,10 +76,11 @@ pub const LAMBDA_MAX: f64 = 830.0;
 pub const RESOLUTION: usize = 64;
 
 /// Largest |normalised coefficient| the optimiser allows.  Colours on the
-/// boundary of the object-colour solid need ever sharper sigmoids; beyond
-/// this the spectrum is a box function to within f64 anyway, and the table
-/// stays interpolable.
-pub const MAX_COEFFICIENT: f64 = 1.0e4;
+/// boundary of the object-colour solid need ever sharper sigmoids, and dark
+/// colours |c| ∝ 1/√z (≈ 1e4 at z ≈ 2e-6 for saturated ones: a cap of 1e4
+/// left the darkest table nodes unconverged); beyond 1e6 the spectrum is a
+/// box function to within f64 anyway.
+pub const MAX_COEFFICIENT: f64 = 1.0e6;
 
 /// |x| beyond which S(x) is 0 or 1 in f64 (S(1e10) = 1 − 2.5e-21).  Clamping
 /// keeps x² finite, so S never returns NaN for an infinite argument.
@@ -258,8 +259,8 @@ pub struct Fitter {
 }
 
 /// Stop when ΔE76 (the Lab distance minimised) is below this.
-const CONVERGED: f64 = 1.0e-7;
-const MAX_ITERATIONS: usize = 60;
+const CONVERGED: f64 = 1.0e-10;
+const MAX_ITERATIONS: usize = 200;
 
 impl Fitter {
     /// For `colourspace` under its own white's illuminant
@@ -420,7 +421,27 @@ impl Fitter {
             if cost.sqrt() < CONVERGED || !cost.is_finite() {
                 break;
             }
-            // Normal equations (Jᵀ J + μ diag(Jᵀ J)) δ = Jᵀ r.
+            // The system is square (3 coefficients, 3 Lab values): try the
+            // plain Newton step J δ = r first.  It keeps J's condition; the
+            // normal equations square it (~1e8 → 1e16 for dark saturated
+            // colours, where J's columns t², t, 1 are nearly parallel) and
+            // stall there at ΔE ~ 1e-5.
+            if let Some(delta) = solve3(jac, r) {
+                let candidate =
+                    clamp_coefficients([n[0] + delta[0], n[1] + delta[1], n[2] + delta[2]]);
+                let (lab_c, jac_c) = self.lab_and_jacobian(candidate);
+                let r_c = sub(target, lab_c);
+                let cost_c = norm2(r_c);
+                if cost_c.is_finite() && cost_c < cost {
+                    n = candidate;
+                    lab = lab_c;
+                    jac = jac_c;
+                    r = r_c;
+                    cost = cost_c;
+                    continue;
+                }
+            }
+            // Damped: normal equations (Jᵀ J + μ diag(Jᵀ J)) δ = Jᵀ r.
             let mut jtj = [[0.0; 3]; 3];
             let mut jtr = [0.0; 3];
             for i in 0..3 {
@@ -430,7 +451,7 @@ impl Fitter {
                 jtr[i] = (0..3).map(|k| jac[k][i] * r[k]).sum();
             }
             let mut improved = false;
-            for _ in 0..12 {
+            for _ in 0..30 {
                 let mut a = jtj;
                 for (i, row) in a.iter_mut().enumerate() {
                     row[i] += mu * jtj[i][i].max(1e-12);
@@ -493,7 +514,7 @@ impl Fitter {
         let first = start.map(|c| c.normalised()).unwrap_or(grey.normalised());
         let (n, e76) = self.solve(target, first);
         let mut candidates = vec![n];
-        if e76 > 1e-4 {
+        if e76 > 1e-6 {
             // Continuation from grey.
             let steps = 12;
             let g = self.grey_rgb(rgb);
@@ -652,32 +673,95 @@ pub fn fit(
 // The table.
 
 /// File magic of a table part: "PJH" + format version 1.
-pub const MAGIC: [u8; 4] = *b"PJH1";
+pub const MAGIC: [u8; 4] = *b"PJH2";
 /// Bytes before the scale array: magic, resolution, channel, λ range.
 pub const HEADER_LEN: usize = 4 + 4 + 4 + 4 + 4;
 
 /// The coefficient table: for each largest channel l ∈ {R, G, B}, a cube of
-/// normalised coefficients at (z = scale[k], x = i / (n − 1), y = j / (n − 1))
+/// normalised coefficients at (z = [`z_scale`][k], x = [`xy_scale`][i], y = [`xy_scale`][j])
 /// for RGB with rgb[l] = z, rgb[(l + 1) % 3] = x z, rgb[(l + 2) % 3] = y z.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table {
     resolution: usize,
-    scale: Vec<f32>,
     /// `coefficients[l][((k · n + j) · n + i)]`, normalised, f32.
     coefficients: [Vec<[f32; 3]>; 3],
-    /// The same times √scale[k] (node k = 0 takes node 1's), f64: what the
-    /// lookup interpolates (see [`Table::lookup`]).
+    /// Each node's reflectance at [`SAMPLE_WAVELENGTHS`]: what the lookup
+    /// interpolates (see [`Table::lookup`]).
     premultiplied: [Vec<[f32; 3]>; 3],
     inverse: [[f64; 3]; 3],
-    /// For z in [m / Z_CELLS, (m + 1) / Z_CELLS): the last node k with
-    /// scale[k] ≤ m / Z_CELLS, so the z interval is found in one or two steps.
-    z_cells: Vec<u16>,
-    /// Per z interval k: the Hermite tangent factors (h / (z[k+1] − z[k−1]),
-    /// h / (z[k+2] − z[k])), h = z[k+1] − z[k], indices clamped to the table.
-    z_tangents: Vec<[f64; 2]>,
+    /// The z axis (largest channel) and the x, y axes (the other two / z).
+    z_axis: Axis,
+    xy_axis: Axis,
 }
 
-const Z_CELLS: usize = 4096;
+/// Cells of an axis's locator: the interval of a value in [0, 1] is found
+/// from its cell in one or two steps.
+const AXIS_CELLS: usize = 4096;
+
+/// A non-uniform interpolation axis on [0, 1].
+#[derive(Debug, Clone, PartialEq)]
+struct Axis {
+    nodes: Vec<f32>,
+    /// For v in [m / AXIS_CELLS, (m + 1) / AXIS_CELLS): the last node k with
+    /// nodes[k] ≤ m / AXIS_CELLS.
+    cells: Vec<u16>,
+    /// Per interval k: the Hermite tangent factors (h / (v[k+1] − v[k−1]),
+    /// h / (v[k+2] − v[k])), h = v[k+1] − v[k], indices clamped to the axis
+    /// (so one-sided at its ends, Catmull-Rom where it is uniform).
+    tangents: Vec<[f64; 2]>,
+}
+
+impl Axis {
+    fn new(nodes: Vec<f32>) -> Self {
+        let n = nodes.len();
+        let cells = (0..=AXIS_CELLS)
+            .map(|m| {
+                let v = (m as f64 / AXIS_CELLS as f64) as f32;
+                nodes[1..n - 1].partition_point(|&s| s <= v) as u16
+            })
+            .collect();
+        let tangents = (0..n - 1)
+            .map(|k| {
+                let v = |i: usize| nodes[i] as f64;
+                let h = v(k + 1) - v(k);
+                let (km1, kp2) = (k.saturating_sub(1), (k + 2).min(n - 1));
+                [h / (v(k + 1) - v(km1)), h / (v(kp2) - v(k))]
+            })
+            .collect();
+        Axis {
+            nodes,
+            cells,
+            tangents,
+        }
+    }
+
+    /// The interval k ∈ [0, n − 2] holding `v` ∈ [0, 1] and the position
+    /// in it, d ∈ [0, 1].
+    #[inline(always)]
+    fn locate(&self, v: f64) -> (usize, f64) {
+        let n = self.nodes.len();
+        let vf = v as f32;
+        let mut k = self.cells[(v * AXIS_CELLS as f64) as usize] as usize;
+        while k < n - 2 && self.nodes[k + 1] <= vf {
+            k += 1;
+        }
+        let (s0, s1) = (self.nodes[k] as f64, self.nodes[k + 1] as f64);
+        (k, ((v - s0) / (s1 - s0)).clamp(0.0, 1.0))
+    }
+
+    /// Cubic Hermite weights of `v` on the four nodes around it.
+    #[inline(always)]
+    fn weights(&self, v: f64) -> (usize, [f64; 4], [usize; 4]) {
+        let (k, d) = self.locate(v);
+        let [t0, t1] = self.tangents[k];
+        let (w, i) = hermite_weights(d, t0, t1, k, self.nodes.len());
+        (k, w, i)
+    }
+}
+
+/// Largest channel below which the lookup holds R / z constant (see
+/// [`Table::from_parts`]).
+pub const DARK_Z: f64 = 1.0e-9;
 
 /// Wavelengths (nm) at which the lookup interpolates the reflectance.
 pub const SAMPLE_WAVELENGTHS: [f64; 3] = [440.0, 540.0, 620.0];
@@ -733,12 +817,6 @@ fn hermite_weights(d: f64, t0: f64, t1: f64, k: usize, n: usize) -> ([f64; 4], [
     )
 }
 
-/// The tangent factor at node k + 1 of a uniform axis of n nodes.
-#[inline(always)]
-fn t_end(k: usize, n: usize) -> f64 {
-    if k + 2 >= n { 1.0 } else { 0.5 }
-}
-
 /// S⁻¹(u) = (2u − 1) / (2 √(u (1 − u))), clamped to ±1e7.
 #[inline(always)]
 fn sigmoid_inverse(u: f64) -> f64 {
@@ -752,11 +830,33 @@ fn sigmoid_inverse(u: f64) -> f64 {
     }
 }
 
-/// The scale along the largest channel: smoothstep(smoothstep(k / (n − 1))).
+fn smoothstep(x: f64) -> f64 {
+    x * x * (3.0 - 2.0 * x)
+}
+
+/// The nodes along the largest channel: smoothstep(smoothstep(k / (n − 1)))
+/// (the paper's), dense near black and near 1.
 pub fn z_scale(resolution: usize) -> Vec<f32> {
-    let smoothstep = |x: f64| x * x * (3.0 - 2.0 * x);
     (0..resolution)
         .map(|k| smoothstep(smoothstep(k as f64 / (resolution - 1) as f64)) as f32)
+        .collect()
+}
+
+/// The nodes along x and y (the other channels over the largest):
+/// ½ (smoothstep(t) + smoothstep(smoothstep(t))), t = i / (n − 1).  Denser
+/// than the paper's uniform i / (n − 1) near 0 and 1, where the
+/// reflectance changes fastest: the most saturated colours (a channel ≈ 0)
+/// and the bright edge (two channels equal); first node 8.6e-7, central
+/// spacing 1.9 / (n − 1).  Over 200 000 random in-cube colours (skewed
+/// towards dark and saturated) the worst lookup went from ΔE2000 3.1 with
+/// uniform x, y to 0.016 (the blend beats smoothstep alone, 0.041, and
+/// smoothstep∘smoothstep, 0.018).
+pub fn xy_scale(resolution: usize) -> Vec<f32> {
+    (0..resolution)
+        .map(|i| {
+            let t = i as f64 / (resolution - 1) as f64;
+            (0.5 * (smoothstep(t) + smoothstep(smoothstep(t)))) as f32
+        })
         .collect()
 }
 
@@ -779,40 +879,32 @@ impl Table {
                 });
             }
         }
-        let scale = z_scale(resolution);
         let t = sample_t();
+        let zs = z_scale(resolution);
+        let n2 = resolution * resolution;
         let premultiplied = std::array::from_fn(|l| {
-            coefficients[l]
-                .iter()
-                .map(|c| {
-                    let [a, b, c] = c.map(f64::from);
-                    t.map(|t| sigmoid((a * t + b) * t + c) as f32)
+            let part: &Vec<[f32; 3]> = &coefficients[l];
+            (0..part.len())
+                .map(|idx| {
+                    // R / z, not R: towards black R / z tends to a
+                    // constant shape (the sigmoid's tail, S(q) ≈ 1 / 4q², so
+                    // c ∝ 1/√z keeps it), which interpolates along z almost
+                    // exactly.  Node 0 (black) takes node 1's: the limit.
+                    let k = (idx / n2).max(1);
+                    let [a, b, c] = part[k * n2 + idx % n2].map(f64::from);
+                    let z = zs[k] as f64;
+                    t.map(|t| (sigmoid((a * t + b) * t + c) / z) as f32)
                 })
                 .collect()
         });
         let inverse = vandermonde_inverse(t);
-        let z_cells = (0..=Z_CELLS)
-            .map(|m| {
-                let z = (m as f64 / Z_CELLS as f64) as f32;
-                scale[1..resolution - 1].partition_point(|&s| s <= z) as u16
-            })
-            .collect();
-        let z_tangents = (0..resolution - 1)
-            .map(|k| {
-                let z = |i: usize| scale[i] as f64;
-                let h = z(k + 1) - z(k);
-                let (km1, kp2) = (k.saturating_sub(1), (k + 2).min(resolution - 1));
-                [h / (z(k + 1) - z(km1)), h / (z(kp2) - z(k))]
-            })
-            .collect();
         Ok(Table {
             resolution,
-            scale,
             coefficients,
             premultiplied,
             inverse,
-            z_cells,
-            z_tangents,
+            z_axis: Axis::new(z_scale(resolution)),
+            xy_axis: Axis::new(xy_scale(resolution)),
         })
     }
 
@@ -835,9 +927,14 @@ impl Table {
         self.resolution
     }
 
-    /// The nodes along the largest channel.
+    /// The nodes along the largest channel (z).
     pub fn scale(&self) -> &[f32] {
-        &self.scale
+        &self.z_axis.nodes
+    }
+
+    /// The nodes along x and y (the other channels over the largest).
+    pub fn xy_nodes(&self) -> &[f32] {
+        &self.xy_axis.nodes
     }
 
     /// Normalised coefficients of node (l, k, j, i).
@@ -856,17 +953,18 @@ impl Table {
     /// | 8 | u32 | largest channel l |
     /// | 12 | f32 | λ_min = 360 (t = 0) |
     /// | 16 | f32 | λ_max = 830 (t = 1) |
-    /// | 20 | n × f32 | scale (z nodes) |
-    /// | 20 + 4n | n³ × 3 × f32 | normalised (a, b, c), index (k · n + j) · n + i |
+    /// | 20 | n × f32 | z nodes ([`z_scale`]) |
+    /// | 20 + 4n | n × f32 | x, y nodes |
+    /// | 20 + 8n | n³ × 3 × f32 | normalised (a, b, c), index (k · n + j) · n + i |
     pub fn part_to_bytes(&self, l: usize) -> Vec<u8> {
         let n = self.resolution;
-        let mut out = Vec::with_capacity(HEADER_LEN + 4 * n + 12 * n * n * n);
+        let mut out = Vec::with_capacity(HEADER_LEN + 8 * n + 12 * n * n * n);
         out.extend_from_slice(&MAGIC);
         out.extend_from_slice(&(n as u32).to_le_bytes());
         out.extend_from_slice(&(l as u32).to_le_bytes());
         out.extend_from_slice(&(LAMBDA_MIN as f32).to_le_bytes());
         out.extend_from_slice(&(LAMBDA_MAX as f32).to_le_bytes());
-        for s in &self.scale {
+        for s in self.scale().iter().chain(self.xy_nodes()) {
             out.extend_from_slice(&s.to_le_bytes());
         }
         for c in &self.coefficients[l] {
@@ -904,17 +1002,17 @@ impl Table {
             if f32_at(b, 12) != LAMBDA_MIN as f32 || f32_at(b, 16) != LAMBDA_MAX as f32 {
                 return Err(bad("Jakob 2019 table part: λ range", f32_at(b, 12) as f64));
             }
-            let expected = HEADER_LEN + 4 * n + 12 * n * n * n;
+            let expected = HEADER_LEN + 8 * n + 12 * n * n * n;
             if b.len() != expected {
                 return Err(bad("Jakob 2019 table part: length", b.len() as f64));
             }
-            let scale = z_scale(n);
-            for (k, s) in scale.iter().enumerate() {
-                if f32_at(b, HEADER_LEN + 4 * k) != *s {
-                    return Err(bad("Jakob 2019 table part: scale", k as f64));
+            let nodes = z_scale(n).into_iter().chain(xy_scale(n));
+            for (k, s) in nodes.enumerate() {
+                if f32_at(b, HEADER_LEN + 4 * k) != s {
+                    return Err(bad("Jakob 2019 table part: axis nodes", k as f64));
                 }
             }
-            let base = HEADER_LEN + 4 * n;
+            let base = HEADER_LEN + 8 * n;
             coefficients[l] = (0..n * n * n)
                 .map(|idx| {
                     let o = base + 12 * idx;
@@ -946,13 +1044,14 @@ impl Table {
     /// the non-uniform z nodes; one-sided at the table's edges), each value
     /// limited to its cell's eight corner values so it can't overshoot.
     ///
-    /// Over the 17³ sRGB grid the round-trip ΔE2000 is max 0.0019 / mean
-    /// 7.2e-5 this way, against max 0.038 / mean 0.0028 trilinear on the
-    /// same quantities (0.043 / 0.0043 at 450/550/650 nm) and max 0.10 /
-    /// mean 0.0076 interpolating coefficients (resolution 64).  Off the
-    /// grid, very dark saturated colours (max channel ≲ 0.02, the others ≈ 0)
-    /// and colours at the cube's bright edge can still miss by ΔE ≈ 1–3
-    /// (trilinear misses there too); [`Jakob2019::recover`] reports it and
+    /// Along z the interpolated quantity is R / z, which tends to a fixed
+    /// shape towards black; the x, y nodes are denser near 0 and 1
+    /// ([`xy_scale`]).  Over the 17³ sRGB grid the round-trip ΔE2000 is max
+    /// 4.3e-3 / mean 8.4e-5; over 200 000 random in-cube colours skewed
+    /// towards dark and saturated ones, max 0.016, 41 (0.02 %) above 0.01 —
+    /// all with a channel below 1 % of the largest.  (Trilinear on
+    /// coefficients, pbrt's way, with uniform x, y: 0.10 on the grid, 3.1
+    /// at random.)  [`Jakob2019::recover`] reports the error and
     /// [`Jakob2019::recover_bounded`] refines by a direct fit.
     /// Components are clamped to [0, 1] first (NaN → 0), so any
     /// input gives a valid reflectance; for RGB outside the cube that is a
@@ -976,29 +1075,13 @@ impl Table {
             2
         };
         let n = self.resolution;
-        let nm1 = (n - 1) as f64;
         let z = rgb[l];
         if z <= 1e-10 {
             return self.node(l, 0, 0, 0).map(f64::from);
         }
-        let x = rgb[(l + 1) % 3] / z * nm1;
-        let y = rgb[(l + 2) % 3] / z * nm1;
-        let xi = (x as usize).min(n - 2);
-        let yi = (y as usize).min(n - 2);
-        // Largest k with scale[k] <= z, in [0, n − 2].
-        let zf = z as f32;
-        let mut zi = self.z_cells[(z * Z_CELLS as f64) as usize] as usize;
-        while zi < n - 2 && self.scale[zi + 1] <= zf {
-            zi += 1;
-        }
-        let (dx, dy) = (x - xi as f64, y - yi as f64);
-        let (s0, s1) = (self.scale[zi] as f64, self.scale[zi + 1] as f64);
-        let dz = ((z - s0) / (s1 - s0)).clamp(0.0, 1.0);
-        let [t0, t1] = self.z_tangents[zi];
-        let (wz, iz) = hermite_weights(dz, t0, t1, zi, n);
-        let t_start = |k: usize| if k == 0 { 1.0 } else { 0.5 };
-        let (wy, iy) = hermite_weights(dy, t_start(yi), t_end(yi, n), yi, n);
-        let (wx, ix) = hermite_weights(dx, t_start(xi), t_end(xi, n), xi, n);
+        let (xi, wx, ix) = self.xy_axis.weights(rgb[(l + 1) % 3] / z);
+        let (_, wy, iy) = self.xy_axis.weights(rgb[(l + 2) % 3] / z);
+        let (_, wz, iz) = self.z_axis.weights(z);
         // The four x nodes as one contiguous run from `start`.
         let start = xi.saturating_sub(1).min(n - 4);
         let mut wxr = [0.0f64; 4];
@@ -1036,7 +1119,7 @@ impl Table {
         for q in 0..3 {
             out[q] = out[q].clamp(lo[q] as f64, hi[q] as f64);
         }
-        let x = out.map(sigmoid_inverse);
+        let x = out.map(|v| sigmoid_inverse(v * z));
         let m = &self.inverse;
         [0, 1, 2].map(|r| m[r][0] * x[0] + m[r][1] * x[1] + m[r][2] * x[2])
     }
@@ -1064,18 +1147,18 @@ pub fn build_table_with(fitter: &Fitter, resolution: usize) -> Result<Table> {
         });
     }
     let scale = z_scale(n);
-    let nm1 = (n - 1) as f64;
+    let xy = xy_scale(n);
     // One task per (l, j) row: n columns × n z nodes.
     let rows: Vec<(usize, usize, Vec<[f32; 3]>)> = (0..3 * n)
         .into_par_iter()
         .map(|task| {
             let (l, j) = (task / n, task % n);
-            let y = j as f64 / nm1;
+            let y = xy[j] as f64;
             let mut row = vec![[0.0f32; 3]; n * n]; // [k][i]
             let start_k = n / 5;
             let mut column_start: Option<Coefficients> = None;
             for i in (0..n).rev() {
-                let x = i as f64 / nm1;
+                let x = xy[i] as f64;
                 let rgb_at = |k: usize| {
                     let z = scale[k] as f64;
                     let mut rgb = [0.0; 3];

@@ -12,6 +12,7 @@ pub mod difference;
 pub mod error;
 pub mod models;
 pub mod recovery;
+pub mod render;
 pub mod spectra;
 pub mod temperature;
 

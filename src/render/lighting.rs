@@ -1,0 +1,509 @@
+//! The OpenGL 2.1 fixed-function lighting equation (spec §2.14.1), on any
+//! number of channels: three for `rgb` mode, one per wavelength for
+//! `spectral` mode.
+//!
+//! ```text
+//! c = e_m + a_m·a_scene
+//!     + Σ_i att_i · spot_i · [ a_m·a_i + (N⊙L_i)·d_m·d_i + f_i·(N⊙H_i)^s·s_m·s_i ]
+//! ```
+//!
+//! with u⊙v = max(u·v, 0); L_i the unit vector from the point to light i
+//! (the light's direction for w = 0); H_i = normalize(L_i + V) (Blinn),
+//! V = (0, 0, 1) (infinite viewer) or normalize(−P) (local viewer);
+//! f_i = 1 where N·L_i > 0, else 0; 0⁰ = 1;
+//! att_i = 1 / (k_c + k_l·d + k_q·d²) for w ≠ 0, 1 for w = 0;
+//! spot_i = (−L_i·D̂_i)^e where −L_i·D̂_i ≥ cos(cutoff), 0 outside the
+//! cone, 1 for cutoff 180.  Everything is in eye space; products of colours
+//! are per channel.  Two-sided lighting lights back faces with the back
+//! material and −N.  In `rgb` mode fixed-function GL clamps each channel to
+//! [0, 1] ([`clamp_rgb`]); `spectral` mode integrates the unclamped spectrum.
+//!
+//! The geometry (att · spot and the two dot products) does not depend on the
+//! channel, so it is computed once per point and light ([`LightFactors`])
+//! and the channel loop is a plain sum of products ([`shade`]) — the loop a
+//! SIMD kernel or an exact XYZ hoisting replaces.
+//!
+//! Defaults are OpenGL's ([`Light::gl_default`], [`Material::default`],
+//! [`LightModel::default`]); out-of-range parameters are errors, as
+//! GL_INVALID_VALUE is ([`Light::validate`], [`Material::validate`]).
+
+use glam::{DMat4, DVec3, DVec4};
+
+use crate::error::{Error, Result};
+
+/// At most this many lights (GL_MAX_LIGHTS in fixed-function GL).
+pub const MAX_LIGHTS: usize = 8;
+
+/// Where a light's position and spot direction are given.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum LightSpace {
+    /// Eye coordinates: the light moves with the camera (set with an
+    /// identity modelview).
+    #[default]
+    Eye,
+    /// World coordinates: fixed in the scene, transformed by the view
+    /// (modelview) matrix as glLightfv(GL_POSITION) does.
+    World,
+}
+
+/// One light, its colours on the channels `C`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Light<C> {
+    pub ambient: C,
+    pub diffuse: C,
+    pub specular: C,
+    /// Homogeneous position (x, y, z, w); w = 0 is a directional light
+    /// shining from direction (x, y, z).
+    pub position: DVec4,
+    pub spot_direction: DVec3,
+    /// In [0, 128].
+    pub spot_exponent: f64,
+    /// Degrees, in [0, 90] or 180 (no spot).
+    pub spot_cutoff: f64,
+    /// k_c, k_l, k_q, each ≥ 0.
+    pub attenuation: [f64; 3],
+    pub space: LightSpace,
+}
+
+/// A material, its colours on the channels `C`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Material<C> {
+    pub ambient: C,
+    pub diffuse: C,
+    pub specular: C,
+    pub emission: C,
+    /// Specular exponent s, in [0, 128].
+    pub shininess: f64,
+}
+
+/// GL_LIGHT_MODEL_*: the scene ambient, local viewer and two-sided lighting.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LightModel<C> {
+    pub ambient: C,
+    pub local_viewer: bool,
+    pub two_sided: bool,
+}
+
+/// Which side of a surface is lit (two-sided lighting).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Face {
+    Front,
+    Back,
+}
+
+/// A colour on some channels: what the equation needs of it.
+pub trait Channels: Clone {
+    /// The same number of channels, all `v`.
+    fn splat_like(&self, v: f64) -> Self;
+    /// Number of channels.
+    fn channels(&self) -> usize;
+    /// Channel `i`.
+    fn get(&self, i: usize) -> f64;
+    /// Set channel `i`.
+    fn set(&mut self, i: usize, v: f64);
+}
+
+impl<const N: usize> Channels for [f64; N] {
+    fn splat_like(&self, v: f64) -> Self {
+        [v; N]
+    }
+    fn channels(&self) -> usize {
+        N
+    }
+    fn get(&self, i: usize) -> f64 {
+        self[i]
+    }
+    fn set(&mut self, i: usize, v: f64) {
+        self[i] = v;
+    }
+}
+
+impl Channels for Vec<f64> {
+    fn splat_like(&self, v: f64) -> Self {
+        vec![v; self.len()]
+    }
+    fn channels(&self) -> usize {
+        self.len()
+    }
+    fn get(&self, i: usize) -> f64 {
+        self[i]
+    }
+    fn set(&mut self, i: usize, v: f64) {
+        self[i] = v;
+    }
+}
+
+fn check(ok: bool, what: &'static str, expected: &'static str, value: f64) -> Result<()> {
+    if ok {
+        Ok(())
+    } else {
+        Err(Error::OutOfDomain {
+            what,
+            expected,
+            value,
+        })
+    }
+}
+
+fn finite3(v: DVec3) -> bool {
+    v.is_finite()
+}
+
+impl Light<[f64; 3]> {
+    /// OpenGL's default for GL_LIGHT`index`: LIGHT0 diffuse and specular
+    /// white, LIGHT1–7 black; ambient black; position (0, 0, 1, 0) in eye
+    /// space; spot direction (0, 0, −1), exponent 0, cutoff 180;
+    /// attenuation (1, 0, 0).
+    pub fn gl_default(index: usize) -> Self {
+        let on = if index == 0 { 1.0 } else { 0.0 };
+        Light::with_colours([0.0; 3], [on; 3], [on; 3])
+    }
+}
+
+impl<C: Channels> Light<C> {
+    /// A light with the given colours and OpenGL's other defaults.
+    pub fn with_colours(ambient: C, diffuse: C, specular: C) -> Self {
+        Light {
+            ambient,
+            diffuse,
+            specular,
+            position: DVec4::new(0.0, 0.0, 1.0, 0.0),
+            spot_direction: DVec3::new(0.0, 0.0, -1.0),
+            spot_exponent: 0.0,
+            spot_cutoff: 180.0,
+            attenuation: [1.0, 0.0, 0.0],
+            space: LightSpace::Eye,
+        }
+    }
+
+    /// GL_INVALID_VALUE's checks: spot exponent in [0, 128], cutoff in
+    /// [0, 90] ∪ {180}, attenuation ≥ 0; also finite position and direction.
+    pub fn validate(&self) -> Result<()> {
+        let e = self.spot_exponent;
+        check(
+            (0.0..=128.0).contains(&e),
+            "spot_exponent",
+            "in [0, 128]",
+            e,
+        )?;
+        let c = self.spot_cutoff;
+        check(
+            (0.0..=90.0).contains(&c) || c == 180.0,
+            "spot_cutoff",
+            "in [0, 90] or 180",
+            c,
+        )?;
+        for (k, name) in self.attenuation.iter().zip([
+            "constant_attenuation",
+            "linear_attenuation",
+            "quadratic_attenuation",
+        ]) {
+            check(*k >= 0.0 && k.is_finite(), name, "a finite number ≥ 0", *k)?;
+        }
+        check(
+            self.position.is_finite(),
+            "light position",
+            "finite",
+            f64::NAN,
+        )?;
+        check(
+            finite3(self.spot_direction),
+            "spot_direction",
+            "finite",
+            f64::NAN,
+        )?;
+        Ok(())
+    }
+
+    /// This light in eye space: position by `view` (for world lights; eye
+    /// lights are taken as given), spot direction by its upper 3 × 3, as
+    /// glLightfv(GL_POSITION / GL_SPOT_DIRECTION) does with the current
+    /// modelview.
+    pub fn to_eye(&self, view: &DMat4) -> Light<C> {
+        let mut l = self.clone();
+        if self.space == LightSpace::World {
+            l.position = *view * self.position;
+            l.spot_direction = view.transform_vector3(self.spot_direction);
+            l.space = LightSpace::Eye;
+        }
+        l
+    }
+}
+
+impl Default for Material<[f64; 3]> {
+    /// OpenGL's: ambient 0.2, diffuse 0.8, specular 0, emission 0,
+    /// shininess 0.
+    fn default() -> Self {
+        Material::uniform(0.2, 0.8, 0.0, 0.0, 0.0, [0.0; 3])
+    }
+}
+
+impl<C: Channels> Material<C> {
+    /// Grey levels on the channels of `like`.
+    pub fn uniform(a: f64, d: f64, s: f64, e: f64, shininess: f64, like: C) -> Self {
+        Material {
+            ambient: like.splat_like(a),
+            diffuse: like.splat_like(d),
+            specular: like.splat_like(s),
+            emission: like.splat_like(e),
+            shininess,
+        }
+    }
+
+    /// Shininess in [0, 128] (GL_INVALID_VALUE otherwise).
+    pub fn validate(&self) -> Result<()> {
+        let s = self.shininess;
+        check((0.0..=128.0).contains(&s), "shininess", "in [0, 128]", s)
+    }
+}
+
+impl Default for LightModel<[f64; 3]> {
+    /// OpenGL's: scene ambient (0.2, 0.2, 0.2), infinite viewer, one-sided.
+    fn default() -> Self {
+        LightModel {
+            ambient: [0.2; 3],
+            local_viewer: false,
+            two_sided: false,
+        }
+    }
+}
+
+/// The geometric factors of one light at one point: the equation's light
+/// term is `ambient·a_m·a_i + diffuse·d_m·d_i + specular·s_m·s_i`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct LightFactors {
+    /// att · spot.
+    pub ambient: f64,
+    /// att · spot · (N⊙L).
+    pub diffuse: f64,
+    /// att · spot · f · (N⊙H)^s.
+    pub specular: f64,
+}
+
+fn normalize_or_zero(v: DVec3) -> DVec3 {
+    let len = v.length();
+    if len > 0.0 && len.is_finite() {
+        v / len
+    } else {
+        DVec3::ZERO
+    }
+}
+
+/// The factors of `light` (eye space) at eye-space point `p` with unit
+/// normal `n` (already flipped for a back face), for specular exponent
+/// `shininess`.
+///
+/// Degenerate geometry stays finite: a zero normal gives no diffuse or
+/// specular; a positional light at the point itself (d = 0) has L = 0 (no
+/// diffuse, specular along V), and if then k_c = 0 too the attenuation's
+/// denominator is 0 and the light contributes nothing rather than ∞.
+pub fn light_factors<C>(
+    light: &Light<C>,
+    p: DVec3,
+    n: DVec3,
+    shininess: f64,
+    local_viewer: bool,
+) -> LightFactors {
+    let w = light.position.w;
+    let (l, att) = if w == 0.0 {
+        (normalize_or_zero(light.position.truncate()), 1.0)
+    } else {
+        let to_light = light.position.truncate() / w - p;
+        let d = to_light.length();
+        let [kc, kl, kq] = light.attenuation;
+        let den = kc + kl * d + kq * d * d;
+        let att = if den > 0.0 { 1.0 / den } else { 0.0 };
+        (normalize_or_zero(to_light), att)
+    };
+    let spot = if light.spot_cutoff == 180.0 {
+        1.0
+    } else {
+        let cos = (-l).dot(normalize_or_zero(light.spot_direction));
+        if cos >= light.spot_cutoff.to_radians().cos() {
+            cos.max(0.0).powf(light.spot_exponent)
+        } else {
+            0.0
+        }
+    };
+    let k = att * spot;
+    let n_dot_l = n.dot(l);
+    let v = if local_viewer {
+        normalize_or_zero(-p)
+    } else {
+        DVec3::Z
+    };
+    let specular = if n_dot_l > 0.0 {
+        let h = normalize_or_zero(l + v);
+        // powf(0, 0) = 1: the spec's 0⁰ = 1.
+        n.dot(h).max(0.0).powf(shininess)
+    } else {
+        0.0
+    };
+    LightFactors {
+        ambient: k,
+        diffuse: k * n_dot_l.max(0.0),
+        specular: k * specular,
+    }
+}
+
+/// The lit colour: e_m + a_m·a_scene + Σ_i (factors_i · light_i terms),
+/// unclamped, on the channels of the material.
+pub fn shade<C: Channels>(
+    material: &Material<C>,
+    scene_ambient: &C,
+    lights: &[Light<C>],
+    factors: &[LightFactors],
+) -> C {
+    let mut out = material.emission.clone();
+    for i in 0..out.channels() {
+        let am = material.ambient.get(i);
+        let (dm, sm) = (material.diffuse.get(i), material.specular.get(i));
+        let mut c = material.emission.get(i) + am * scene_ambient.get(i);
+        for (light, f) in lights.iter().zip(factors) {
+            c += f.ambient * am * light.ambient.get(i)
+                + f.diffuse * dm * light.diffuse.get(i)
+                + f.specular * sm * light.specular.get(i);
+        }
+        out.set(i, c);
+    }
+    out
+}
+
+/// A lit scene's fixed part: lights in eye space, the light model, the
+/// front and back materials.
+#[derive(Debug, Clone)]
+pub struct Lighting<C> {
+    pub lights: Vec<Light<C>>,
+    pub model: LightModel<C>,
+    pub front: Material<C>,
+    pub back: Material<C>,
+}
+
+impl<C: Channels> Lighting<C> {
+    /// Validated: ≤ 8 lights, each light and material in range, all colours
+    /// with the same number of finite channels.  World lights are moved
+    /// into eye space by `view`.
+    pub fn new(
+        lights: &[Light<C>],
+        model: LightModel<C>,
+        front: Material<C>,
+        back: Material<C>,
+        view: &DMat4,
+    ) -> Result<Self> {
+        check(
+            lights.len() <= MAX_LIGHTS,
+            "number of lights",
+            "at most 8 (GL_MAX_LIGHTS)",
+            lights.len() as f64,
+        )?;
+        let n = model.ambient.channels();
+        let colours_ok = |c: &C| c.channels() == n && (0..n).all(|i| c.get(i).is_finite());
+        for light in lights {
+            light.validate()?;
+            check(
+                [&light.ambient, &light.diffuse, &light.specular]
+                    .into_iter()
+                    .all(colours_ok),
+                "light colour",
+                "finite, with as many channels as the scene ambient",
+                n as f64,
+            )?;
+        }
+        for m in [&front, &back] {
+            m.validate()?;
+            check(
+                [&m.ambient, &m.diffuse, &m.specular, &m.emission]
+                    .into_iter()
+                    .all(colours_ok),
+                "material colour",
+                "finite, with as many channels as the scene ambient",
+                n as f64,
+            )?;
+        }
+        check(
+            colours_ok(&model.ambient),
+            "scene ambient",
+            "finite",
+            f64::NAN,
+        )?;
+        Ok(Lighting {
+            lights: lights.iter().map(|l| l.to_eye(view)).collect(),
+            model,
+            front,
+            back,
+        })
+    }
+
+    /// The colour of eye-space point `p` with unit normal `n` seen from
+    /// `face` (unclamped).  One-sided lighting lights both faces as the
+    /// front, as GL does.
+    pub fn shade(&self, p: DVec3, n: DVec3, face: Face) -> C {
+        let (material, n) = match (face, self.model.two_sided) {
+            (Face::Back, true) => (&self.back, -n),
+            _ => (&self.front, n),
+        };
+        let mut factors = [LightFactors::default(); MAX_LIGHTS];
+        for (f, light) in factors.iter_mut().zip(&self.lights) {
+            *f = light_factors(light, p, n, material.shininess, self.model.local_viewer);
+        }
+        shade(
+            material,
+            &self.model.ambient,
+            &self.lights,
+            &factors[..self.lights.len()],
+        )
+    }
+}
+
+/// Fixed-function GL's colour clamp: each channel to [0, 1].
+pub fn clamp_rgb(c: [f64; 3]) -> [f64; 3] {
+    c.map(|v| v.clamp(0.0, 1.0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn out_of_range_parameters_are_errors() {
+        let mut l = Light::gl_default(0);
+        l.spot_cutoff = 120.0;
+        assert!(
+            l.validate()
+                .unwrap_err()
+                .to_string()
+                .contains("spot_cutoff")
+        );
+        l.spot_cutoff = 180.0;
+        l.attenuation[1] = -1.0;
+        assert!(l.validate().is_err());
+        let m = Material {
+            shininess: 128.5,
+            ..Material::default()
+        };
+        assert!(m.validate().is_err());
+        let lights = vec![Light::gl_default(1); 9];
+        let r = Lighting::new(
+            &lights,
+            LightModel::default(),
+            Material::default(),
+            Material::default(),
+            &DMat4::IDENTITY,
+        );
+        assert!(r.is_err());
+    }
+
+    #[test]
+    fn degenerate_geometry_is_finite() {
+        let mut l = Light::gl_default(0);
+        l.position = DVec4::new(1.0, 2.0, 3.0, 1.0);
+        l.attenuation = [0.0, 1.0, 0.0];
+        for (p, n) in [
+            (DVec3::new(1.0, 2.0, 3.0), DVec3::Z), // light at the point
+            (DVec3::ZERO, DVec3::ZERO),            // zero normal
+        ] {
+            let f = light_factors(&l, p, n, 0.0, true);
+            assert!(f.ambient.is_finite() && f.diffuse.is_finite() && f.specular.is_finite());
+        }
+    }
+}

@@ -15,7 +15,7 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use prism::recovery::jakob2019::Jakob2019;
+use prism::recovery::jakob2019::{Jakob2019, eval_normalised_f32, normalised_wavelengths};
 use prism::recovery::mallett2019::Basis;
 use prism::recovery::{Method, smits1999, upsample};
 use prism::spectra::SpectralShape;
@@ -126,6 +126,28 @@ fn jakob_eval(c: &mut Criterion) {
                     jakob.lookup(black_box(c)).eval_into_f32(&wl32, &mut out32);
                     black_box(&out32);
                 }
+            })
+        });
+        // The per-texel path: f32 lookup + sigmoid on prepared normalised
+        // wavelengths, one RGB at a time and as a batch.
+        let t = normalised_wavelengths(&wl32);
+        let table = jakob.table();
+        let rgb32: Vec<[f32; 3]> = rgb.iter().map(|c| c.map(|v| v as f32)).collect();
+        g.bench_function(format!("texel_{n}_f32"), |b| {
+            b.iter(|| {
+                for &c in &rgb32 {
+                    eval_normalised_f32(table.lookup_f32(black_box(c)), &t, &mut out32);
+                    black_box(&out32);
+                }
+            })
+        });
+        let mut batch = vec![0.0f32; rgb32.len() * n];
+        g.bench_function(format!("texel_batch_{n}_f32"), |b| {
+            b.iter(|| {
+                table
+                    .spectra_f32(black_box(&rgb32), &t, &mut batch)
+                    .unwrap();
+                black_box(&batch);
             })
         });
     }

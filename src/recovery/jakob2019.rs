@@ -201,17 +201,99 @@ fn eval_kernel(c: [f64; 3], wavelengths: &[f64], out: &mut [f64]) {
     }
 }
 
-/// f32 kernel on normalised coefficients.
-#[multiversion::multiversion(targets("x86_64+avx512f+avx512vl", "x86_64+avx2+avx+fma"))]
+/// f32 kernel on normalised coefficients, wavelengths in nm.
 fn eval_kernel_f32(c: [f32; 3], wavelengths: &[f32], out: &mut [f32]) {
-    let [a, b, c] = c;
     let inv = (1.0 / (LAMBDA_MAX - LAMBDA_MIN)) as f32;
     let l0 = LAMBDA_MIN as f32;
-    for (o, &l) in out.iter_mut().zip(wavelengths) {
-        let t = (l - l0) * inv;
-        let x = ((a * t + b) * t + c).clamp(-1.0e10, 1.0e10);
-        *o = 0.5 + 0.5 * x / (1.0 + x * x).sqrt();
+    let mut t = [0.0f32; 64];
+    for (w, o) in wavelengths.chunks(64).zip(out.chunks_mut(64)) {
+        for (t, &l) in t.iter_mut().zip(w) {
+            *t = (l - l0) * inv;
+        }
+        eval_normalised_f32(c, &t[..w.len()], o);
     }
+}
+
+/// The wavelengths `nm` as the table's normalised t = (λ − 360) / 470,
+/// the input of [`eval_normalised_f32`] (compute once per wavelength set).
+pub fn normalised_wavelengths(nm: &[f32]) -> Vec<f32> {
+    let inv = (1.0 / (LAMBDA_MAX - LAMBDA_MIN)) as f32;
+    nm.iter().map(|&l| (l - LAMBDA_MIN as f32) * inv).collect()
+}
+
+/// R = S(a t² + b t + c) at each normalised wavelength `t` into `out` (the
+/// shorter length wins): the per-texel evaluation, with
+/// [`Table::lookup_f32`].  AVX2 + FMA when present (8 wavelengths a step,
+/// 1/√ and 1/x by estimate + one Newton step, ~3e-7 relative), else the scalar
+/// reference [`eval_normalised_f32_scalar`]; `PRISM_SIMD=scalar` forces it.
+#[inline]
+pub fn eval_normalised_f32(c: [f32; 3], t: &[f32], out: &mut [f32]) {
+    #[cfg(target_arch = "x86_64")]
+    if use_avx2() {
+        // SAFETY: AVX2 and FMA are present (checked).
+        return unsafe { eval_normalised_avx2(c, t, out) };
+    }
+    eval_normalised_f32_scalar(c, t, out)
+}
+
+/// The scalar reference of [`eval_normalised_f32`].
+///
+/// In the form S(x) = h for x < 0, 1 − h for x ≥ 0, h = ½ / (q + |x| √q),
+/// q = 1 + x² — the same function as ½ + x / (2 √q), without its
+/// cancellation: f32 keeps the tails' (dark colours') relative precision.
+pub fn eval_normalised_f32_scalar(c: [f32; 3], t: &[f32], out: &mut [f32]) {
+    let [a, b, c] = c;
+    for (o, &t) in out.iter_mut().zip(t) {
+        let x = ((a * t + b) * t + c).clamp(-1.0e10, 1.0e10);
+        let q = 1.0 + x * x;
+        let h = 0.5 / (q + x.abs() * q.sqrt());
+        *o = if x < 0.0 { h } else { 1.0 - h };
+    }
+}
+
+/// # Safety
+/// The CPU must support AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn eval_normalised_avx2(c: [f32; 3], t: &[f32], out: &mut [f32]) {
+    use std::arch::x86_64::*;
+    let n = t.len().min(out.len());
+    let (a, b, cc) = (
+        _mm256_set1_ps(c[0]),
+        _mm256_set1_ps(c[1]),
+        _mm256_set1_ps(c[2]),
+    );
+    let (lo, hi) = (_mm256_set1_ps(-1.0e10), _mm256_set1_ps(1.0e10));
+    let (half, one, two, three_halves) = (
+        _mm256_set1_ps(0.5),
+        _mm256_set1_ps(1.0),
+        _mm256_set1_ps(2.0),
+        _mm256_set1_ps(1.5),
+    );
+    let sign = _mm256_set1_ps(-0.0);
+    let mut i = 0;
+    while i + 8 <= n {
+        // SAFETY: i + 8 ≤ n ≤ both lengths.
+        let tv = unsafe { _mm256_loadu_ps(t.as_ptr().add(i)) };
+        let x = _mm256_fmadd_ps(_mm256_fmadd_ps(a, tv, b), tv, cc);
+        let x = _mm256_min_ps(_mm256_max_ps(x, lo), hi);
+        let q = _mm256_fmadd_ps(x, x, one);
+        // r ≈ 1/√q: 12-bit estimate, one Newton step r (3/2 − q r² / 2).
+        let r = _mm256_rsqrt_ps(q);
+        let hq = _mm256_mul_ps(half, q);
+        let r = _mm256_mul_ps(r, _mm256_fnmadd_ps(_mm256_mul_ps(hq, r), r, three_halves));
+        // h = ½ / (q + |x| √q), √q = q r; 1/den by estimate + Newton.
+        let den = _mm256_fmadd_ps(_mm256_andnot_ps(sign, x), _mm256_mul_ps(q, r), q);
+        let e = _mm256_rcp_ps(den);
+        let e = _mm256_mul_ps(e, _mm256_fnmadd_ps(den, e, two));
+        let h = _mm256_mul_ps(half, e);
+        let negative = _mm256_cmp_ps::<_CMP_LT_OQ>(x, _mm256_setzero_ps());
+        let y = _mm256_blendv_ps(_mm256_sub_ps(one, h), h, negative);
+        // SAFETY: as the load.
+        unsafe { _mm256_storeu_ps(out.as_mut_ptr().add(i), y) };
+        i += 8;
+    }
+    eval_normalised_f32_scalar(c, &t[i..n], &mut out[i..n]);
 }
 
 /// R(λ) = S(c₀ λ² + c₁ λ + c₂) at `wavelength_nm`.
@@ -685,10 +767,11 @@ pub struct Table {
     resolution: usize,
     /// `coefficients[l][((k · n + j) · n + i)]`, normalised, f32.
     coefficients: [Vec<[f32; 3]>; 3],
-    /// Each node's reflectance at [`SAMPLE_WAVELENGTHS`]: what the lookup
-    /// interpolates (see [`Table::lookup`]).
-    premultiplied: [Vec<[f32; 3]>; 3],
+    /// Each node's reflectance at [`SAMPLE_WAVELENGTHS`] over z, padded
+    /// with a 0: what the lookup interpolates (see [`Table::lookup`]).
+    premultiplied: [Vec<[f32; 4]>; 3],
     inverse: [[f64; 3]; 3],
+    inverse_f32: [[f32; 3]; 3],
     /// The z axis (largest channel) and the x, y axes (the other two / z).
     z_axis: Axis,
     xy_axis: Axis,
@@ -705,10 +788,11 @@ struct Axis {
     /// For v in [m / AXIS_CELLS, (m + 1) / AXIS_CELLS): the last node k with
     /// nodes[k] ≤ m / AXIS_CELLS.
     cells: Vec<u16>,
-    /// Per interval k: the Hermite tangent factors (h / (v[k+1] − v[k−1]),
-    /// h / (v[k+2] − v[k])), h = v[k+1] − v[k], indices clamped to the axis
-    /// (so one-sided at its ends, Catmull-Rom where it is uniform).
-    tangents: Vec<[f64; 2]>,
+    /// Per interval k: 1 / (v[k+1] − v[k]) and the Hermite tangent factors
+    /// (h / (v[k+1] − v[k−1]), h / (v[k+2] − v[k])), h = v[k+1] − v[k],
+    /// indices clamped to the axis (so one-sided at its ends, Catmull-Rom
+    /// where it is uniform).
+    intervals: Vec<[f32; 3]>,
 }
 
 impl Axis {
@@ -720,48 +804,40 @@ impl Axis {
                 nodes[1..n - 1].partition_point(|&s| s <= v) as u16
             })
             .collect();
-        let tangents = (0..n - 1)
+        let intervals = (0..n - 1)
             .map(|k| {
                 let v = |i: usize| nodes[i] as f64;
                 let h = v(k + 1) - v(k);
                 let (km1, kp2) = (k.saturating_sub(1), (k + 2).min(n - 1));
-                [h / (v(k + 1) - v(km1)), h / (v(kp2) - v(k))]
+                [
+                    (1.0 / h) as f32,
+                    (h / (v(k + 1) - v(km1))) as f32,
+                    (h / (v(kp2) - v(k))) as f32,
+                ]
             })
             .collect();
         Axis {
             nodes,
             cells,
-            tangents,
+            intervals,
         }
     }
 
-    /// The interval k ∈ [0, n − 2] holding `v` ∈ [0, 1] and the position
-    /// in it, d ∈ [0, 1].
+    /// Cubic Hermite weights of `v` ∈ [0, 1] on the four nodes around it
+    /// (indices clamped to the axis), with the interval k ∈ [0, n − 2].
     #[inline(always)]
-    fn locate(&self, v: f64) -> (usize, f64) {
+    fn weights(&self, v: f32) -> (usize, [f32; 4], [usize; 4]) {
         let n = self.nodes.len();
-        let vf = v as f32;
-        let mut k = self.cells[(v * AXIS_CELLS as f64) as usize] as usize;
-        while k < n - 2 && self.nodes[k + 1] <= vf {
+        let mut k = self.cells[(v * AXIS_CELLS as f32) as usize] as usize;
+        while k < n - 2 && self.nodes[k + 1] <= v {
             k += 1;
         }
-        let (s0, s1) = (self.nodes[k] as f64, self.nodes[k + 1] as f64);
-        (k, ((v - s0) / (s1 - s0)).clamp(0.0, 1.0))
-    }
-
-    /// Cubic Hermite weights of `v` on the four nodes around it.
-    #[inline(always)]
-    fn weights(&self, v: f64) -> (usize, [f64; 4], [usize; 4]) {
-        let (k, d) = self.locate(v);
-        let [t0, t1] = self.tangents[k];
-        let (w, i) = hermite_weights(d, t0, t1, k, self.nodes.len());
+        let [inv_h, t0, t1] = self.intervals[k];
+        let d = ((v - self.nodes[k]) * inv_h).clamp(0.0, 1.0);
+        let (w, i) = hermite_weights(d, t0, t1, k, n);
         (k, w, i)
     }
 }
-
-/// Largest channel below which the lookup holds R / z constant (see
-/// [`Table::from_parts`]).
-pub const DARK_Z: f64 = 1.0e-9;
 
 /// Wavelengths (nm) at which the lookup interpolates the reflectance.
 pub const SAMPLE_WAVELENGTHS: [f64; 3] = [440.0, 540.0, 620.0];
@@ -785,26 +861,12 @@ fn vandermonde_inverse(t: [f64; 3]) -> [[f64; 3]; 3] {
     inv
 }
 
-/// Σ weights[r] · table[rows[r] .. rows[r] + 12]: the 16 runs of four
-/// nodes (× 3 values) of a tricubic lookup, weighted by their z, y weight.
-#[multiversion::multiversion(targets("x86_64+avx512f+avx512vl", "x86_64+avx2+avx+fma"))]
-fn accumulate_rows(table: &[f32], rows: &[usize; 16], weights: &[f32; 16]) -> [f32; 12] {
-    let mut acc = [0.0f32; 12];
-    for (&r, &w) in rows.iter().zip(weights) {
-        let run: &[f32; 12] = table[r..r + 12].try_into().expect("12 values");
-        for (a, v) in acc.iter_mut().zip(run) {
-            *a = w.mul_add(*v, *a);
-        }
-    }
-    acc
-}
-
 /// Cubic Hermite weights on the four nodes k − 1 … k + 2 (indices clamped
 /// to the table) at local position `d` ∈ [0, 1] of interval k; `t0`, `t1`
 /// scale the finite-difference tangents at nodes k and k + 1 (½ on a
 /// uniform grid: Catmull-Rom; 1 at the table's edges: one-sided).
 #[inline(always)]
-fn hermite_weights(d: f64, t0: f64, t1: f64, k: usize, n: usize) -> ([f64; 4], [usize; 4]) {
+fn hermite_weights(d: f32, t0: f32, t1: f32, k: usize, n: usize) -> ([f32; 4], [usize; 4]) {
     let d2 = d * d;
     let d3 = d2 * d;
     let h00 = 2.0 * d3 - 3.0 * d2 + 1.0;
@@ -893,7 +955,10 @@ impl Table {
                     let k = (idx / n2).max(1);
                     let [a, b, c] = part[k * n2 + idx % n2].map(f64::from);
                     let z = zs[k] as f64;
-                    t.map(|t| (sigmoid((a * t + b) * t + c) / z) as f32)
+                    let [r0, r1, r2] = t.map(|t| (sigmoid((a * t + b) * t + c) / z) as f32);
+                    // Padded to four: a run of four nodes is 16 floats,
+                    // one AVX-512 vector (two AVX2 ones).
+                    [r0, r1, r2, 0.0]
                 })
                 .collect()
         });
@@ -903,6 +968,7 @@ impl Table {
             coefficients,
             premultiplied,
             inverse,
+            inverse_f32: inverse.map(|r| r.map(|v| v as f32)),
             z_axis: Axis::new(z_scale(resolution)),
             xy_axis: Axis::new(xy_scale(resolution)),
         })
@@ -1064,9 +1130,115 @@ impl Table {
     /// [`lookup`](Self::lookup), as normalised coefficients.
     #[inline]
     pub fn lookup_normalised(&self, rgb: [f64; 3]) -> [f64; 3] {
+        match self.interpolate(rgb.map(|v| v as f32)) {
+            Interpolated::Black(l) => self.node(l, 0, 0, 0).map(f64::from),
+            Interpolated::Values { u, z } => {
+                // R = z · (R / z), then the sigmoid through the three values.
+                let q = u.map(|v| sigmoid_inverse(v as f64 * z as f64));
+                let m = &self.inverse;
+                [0, 1, 2].map(|r| m[r][0] * q[0] + m[r][1] * q[1] + m[r][2] * q[2])
+            }
+        }
+    }
+
+    /// The per-texel fast path: [`lookup_normalised`](Self::lookup_normalised)
+    /// in f32 (the table's precision), for [`eval_normalised_f32`]; many at
+    /// once: [`spectra_f32`](Self::spectra_f32).
+    #[inline]
+    pub fn lookup_f32(&self, rgb: [f32; 3]) -> [f32; 3] {
+        self.lookup_f32_with(rgb, tricubic)
+    }
+
+    /// Reflectances of many linear RGB (clamped to [0, 1], as
+    /// [`lookup`](Self::lookup)) at the normalised wavelengths `t`
+    /// ([`normalised_wavelengths`]): spectrum i is
+    /// `out[i · t.len() .. (i + 1) · t.len()]`.  One CPU dispatch for the
+    /// batch; the kernels are those of [`lookup_f32`](Self::lookup_f32) and
+    /// [`eval_normalised_f32`].
+    pub fn spectra_f32(&self, rgbs: &[[f32; 3]], t: &[f32], out: &mut [f32]) -> Result<()> {
+        if out.len() != rgbs.len() * t.len() {
+            return Err(Error::BatchLength {
+                len: out.len(),
+                bands: rgbs.len() * t.len(),
+            });
+        }
+        if t.is_empty() {
+            return Ok(());
+        }
+        #[cfg(target_arch = "x86_64")]
+        if use_avx2() {
+            // SAFETY: AVX2 and FMA are present (checked).
+            unsafe { self.spectra_avx2(rgbs, t, out) };
+            return Ok(());
+        }
+        for (rgb, o) in rgbs.iter().zip(out.chunks_exact_mut(t.len())) {
+            let c = self.lookup_f32_with(*rgb, |table, l, x, y, z| {
+                let (runs, flat) = tricubic_runs(table, l, x, y, z);
+                runs.combine(flat)
+            });
+            eval_normalised_f32_scalar(c, t, o);
+        }
+        Ok(())
+    }
+
+    /// # Safety
+    /// The CPU must support AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn spectra_avx2(&self, rgbs: &[[f32; 3]], t: &[f32], out: &mut [f32]) {
+        for (rgb, o) in rgbs.iter().zip(out.chunks_exact_mut(t.len())) {
+            let c = self.lookup_f32_with(*rgb, |table, l, x, y, z| {
+                let (runs, flat) = tricubic_runs(table, l, x, y, z);
+                // SAFETY: AVX2 + FMA (caller); runs inside `flat`
+                // (asserted by tricubic_runs).
+                unsafe { runs.combine_avx2(flat) }
+            });
+            // SAFETY: AVX2 + FMA (caller).
+            unsafe { eval_normalised_avx2(c, t, o) };
+        }
+    }
+
+    #[inline(always)]
+    fn lookup_f32_with(
+        &self,
+        rgb: [f32; 3],
+        combine: impl FnMut(&Table, usize, f32, f32, f32) -> [f32; 3],
+    ) -> [f32; 3] {
+        match self.interpolate_with(rgb, combine) {
+            Interpolated::Black(l) => self.node(l, 0, 0, 0),
+            Interpolated::Values { u, z } => {
+                let q = u.map(|v| {
+                    let v = v * z;
+                    let d = v * (1.0 - v);
+                    if d > 0.0 {
+                        ((v - 0.5) / d.sqrt()).clamp(-1.0e7, 1.0e7)
+                    } else if v >= 0.5 {
+                        1.0e7
+                    } else {
+                        -1.0e7
+                    }
+                });
+                let m = &self.inverse_f32;
+                [0, 1, 2].map(|r| m[r][0] * q[0] + m[r][1] * q[1] + m[r][2] * q[2])
+            }
+        }
+    }
+
+    /// Clamp to [0, 1] (NaN → 0), pick the largest channel (ties as pbrt)
+    /// and interpolate R / z there.
+    #[inline(always)]
+    fn interpolate(&self, rgb: [f32; 3]) -> Interpolated {
+        self.interpolate_with(rgb, tricubic)
+    }
+
+    #[inline(always)]
+    fn interpolate_with(
+        &self,
+        rgb: [f32; 3],
+        mut combine: impl FnMut(&Table, usize, f32, f32, f32) -> [f32; 3],
+    ) -> Interpolated {
         let rgb = rgb.map(|v| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) });
         let [r, g, b] = rgb;
-        // Largest channel, ties as pbrt.
         let l = if r > g {
             if r > b { 0 } else { 2 }
         } else if g > b {
@@ -1074,54 +1246,163 @@ impl Table {
         } else {
             2
         };
-        let n = self.resolution;
         let z = rgb[l];
         if z <= 1e-10 {
-            return self.node(l, 0, 0, 0).map(f64::from);
+            return Interpolated::Black(l);
         }
-        let (xi, wx, ix) = self.xy_axis.weights(rgb[(l + 1) % 3] / z);
-        let (_, wy, iy) = self.xy_axis.weights(rgb[(l + 2) % 3] / z);
-        let (_, wz, iz) = self.z_axis.weights(z);
-        // The four x nodes as one contiguous run from `start`.
-        let start = xi.saturating_sub(1).min(n - 4);
-        let mut wxr = [0.0f64; 4];
-        for c in 0..4 {
-            wxr[ix[c] - start] += wx[c];
+        let (x, y) = (rgb[(l + 1) % 3] / z, rgb[(l + 2) % 3] / z);
+        Interpolated::Values {
+            u: combine(self, l, x, y, z),
+            z,
         }
-        let mut rows = [0usize; 16];
-        let mut weights = [0.0f32; 16];
-        for a in 0..4 {
-            for b in 0..4 {
-                weights[4 * a + b] = (wz[a] * wy[b]) as f32;
-                rows[4 * a + b] = 3 * ((iz[a] * n + iy[b]) * n + start);
+    }
+}
+
+enum Interpolated {
+    /// RGB = 0 (to 1e-10): the largest channel's black node.
+    Black(usize),
+    /// R / z at the sample wavelengths, and z.
+    Values { u: [f32; 3], z: f32 },
+}
+
+/// The interpolated R / z at [`SAMPLE_WAVELENGTHS`] for largest channel `l`
+/// at (x, y, z): cubic Hermite on each axis over the 4 × 4 × 4 nodes
+/// around the point, each value limited to its cell's eight corner values
+/// (the cubic may overshoot where R changes steeply; the limit keeps it
+/// inside (0, 1) and off the sigmoid's tails).  f32 throughout, as the
+/// table.
+#[inline(always)]
+fn tricubic_runs(table: &Table, l: usize, x: f32, y: f32, z: f32) -> (Runs, &[f32]) {
+    let n = table.resolution;
+    let (xi, wx, ix) = table.xy_axis.weights(x);
+    let (yi, wy, iy) = table.xy_axis.weights(y);
+    let (zi, wz, iz) = table.z_axis.weights(z);
+    // The four x nodes as one contiguous run of 16 values from `start`.
+    let start = xi.saturating_sub(1).min(n - 4);
+    let mut wx_run = [0.0f32; 4];
+    for c in 0..4 {
+        wx_run[ix[c] - start] += wx[c];
+    }
+    let mut runs = Runs {
+        offsets: [0; 16],
+        weights: [0.0; 16],
+        wx: wx_run,
+        corner: 4 * (xi - start),
+    };
+    for a in 0..4 {
+        for b in 0..4 {
+            runs.weights[4 * a + b] = wz[a] * wy[b];
+            runs.offsets[4 * a + b] = 4 * ((iz[a] * n + iy[b]) * n + start);
+        }
+    }
+    debug_assert!(iz[1] == zi && iy[1] == yi);
+    let flat = table.premultiplied[l].as_flattened();
+    // Every run is inside the table (start ≤ n − 4, indices clamped); the
+    // last is the furthest.
+    assert!(runs.offsets[15] + 16 <= flat.len());
+    (runs, flat)
+}
+
+/// [`tricubic_runs`], combined by the best kernel this CPU has.
+#[inline(always)]
+fn tricubic(table: &Table, l: usize, x: f32, y: f32, z: f32) -> [f32; 3] {
+    let (runs, flat) = tricubic_runs(table, l, x, y, z);
+    #[cfg(target_arch = "x86_64")]
+    if use_avx2() {
+        // SAFETY: the CPU has AVX2 and FMA (checked); every run's 16
+        // values are inside `flat` (asserted by tricubic_runs).
+        return unsafe { runs.combine_avx2(flat) };
+    }
+    runs.combine(flat)
+}
+
+/// AVX2 + FMA present and not turned off by `PRISM_SIMD=scalar` (read once;
+/// the override can only lower the level, so tests can run both paths).
+#[cfg(target_arch = "x86_64")]
+fn use_avx2() -> bool {
+    static LEVEL: OnceLock<bool> = OnceLock::new();
+    *LEVEL.get_or_init(|| {
+        std::env::var("PRISM_SIMD").as_deref() != Ok("scalar")
+            && std::arch::is_x86_feature_detected!("avx2")
+            && std::arch::is_x86_feature_detected!("fma")
+    })
+}
+
+/// The 16 runs of four nodes (× 4 values) of one tricubic lookup.
+struct Runs {
+    /// Start of each (z, y) run in the flat table, z-major.
+    offsets: [usize; 16],
+    /// Its z · y weight.
+    weights: [f32; 16],
+    /// The x weights of the run's four nodes.
+    wx: [f32; 4],
+    /// Offset in a run of the cell's first corner node (x interval).
+    corner: usize,
+}
+
+impl Runs {
+    /// The scalar reference: Σ_runs w · run, then Σ_x wx · node, limited to
+    /// the cell's corners (runs 5, 6, 9, 10: z, y nodes k, k + 1).
+    fn combine(&self, flat: &[f32]) -> [f32; 3] {
+        let mut acc = [0.0f32; 16];
+        for (&o, &w) in self.offsets.iter().zip(&self.weights) {
+            for (s, v) in acc.iter_mut().zip(&flat[o..o + 16]) {
+                *s += w * v;
             }
         }
-        let flat = self.premultiplied[l].as_flattened();
-        let acc = accumulate_rows(flat, &rows, &weights);
-        let mut out = [0.0; 3];
+        let mut out = [0.0f32; 3];
         for c in 0..4 {
             for q in 0..3 {
-                out[q] += wxr[c] * acc[3 * c + q] as f64;
+                out[q] += self.wx[c] * acc[4 * c + q];
             }
         }
-        // Limiter: the cubic may overshoot where R changes steeply (dark,
-        // saturated cells); keep each value within its cell's eight corner
-        // values, so it stays in (0, 1) and never crosses a sigmoid tail.
         let (mut lo, mut hi) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
-        let c0 = 3 * (xi - start);
         for r in [5, 6, 9, 10] {
-            let run = &flat[rows[r] + c0..rows[r] + c0 + 6];
+            let o = self.offsets[r] + self.corner;
             for q in 0..3 {
-                lo[q] = lo[q].min(run[q]).min(run[q + 3]);
-                hi[q] = hi[q].max(run[q]).max(run[q + 3]);
+                lo[q] = lo[q].min(flat[o + q]).min(flat[o + 4 + q]);
+                hi[q] = hi[q].max(flat[o + q]).max(flat[o + 4 + q]);
             }
         }
-        for q in 0..3 {
-            out[q] = out[q].clamp(lo[q] as f64, hi[q] as f64);
+        [0, 1, 2].map(|q| out[q].clamp(lo[q], hi[q]))
+    }
+
+    /// [`combine`](Self::combine) on AVX2 + FMA: a run is two 8-wide
+    /// vectors, so the 64-node sum is 32 FMAs.
+    ///
+    /// # Safety
+    /// The CPU must support AVX2 and FMA, and `offsets[r] + 16 ≤ flat.len()`.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn combine_avx2(&self, flat: &[f32]) -> [f32; 3] {
+        use std::arch::x86_64::*;
+        let p = flat.as_ptr();
+        let (mut lo, mut hi) = (_mm256_setzero_ps(), _mm256_setzero_ps());
+        for r in 0..16 {
+            let w = _mm256_set1_ps(self.weights[r]);
+            // SAFETY: offsets[r] + 16 ≤ flat.len() (caller).
+            let q = unsafe { p.add(self.offsets[r]) };
+            lo = _mm256_fmadd_ps(w, unsafe { _mm256_loadu_ps(q) }, lo);
+            hi = _mm256_fmadd_ps(w, unsafe { _mm256_loadu_ps(q.add(8)) }, hi);
         }
-        let x = out.map(|v| sigmoid_inverse(v * z));
-        let m = &self.inverse;
-        [0, 1, 2].map(|r| m[r][0] * x[0] + m[r][1] * x[1] + m[r][2] * x[2])
+        let wx = |c: usize| _mm_set1_ps(self.wx[c]);
+        let mut out = _mm_mul_ps(wx(0), _mm256_castps256_ps128(lo));
+        out = _mm_fmadd_ps(wx(1), _mm256_extractf128_ps::<1>(lo), out);
+        out = _mm_fmadd_ps(wx(2), _mm256_castps256_ps128(hi), out);
+        out = _mm_fmadd_ps(wx(3), _mm256_extractf128_ps::<1>(hi), out);
+        // Corners: 8 values (two nodes) from each of runs 5, 6, 9, 10.
+        // SAFETY: corner + 8 ≤ 16 (the cell's nodes are in the run).
+        let corner = |r: usize| unsafe { _mm256_loadu_ps(p.add(self.offsets[r] + self.corner)) };
+        let (c5, c6, c9, c10) = (corner(5), corner(6), corner(9), corner(10));
+        let mn = _mm256_min_ps(_mm256_min_ps(c5, c6), _mm256_min_ps(c9, c10));
+        let mx = _mm256_max_ps(_mm256_max_ps(c5, c6), _mm256_max_ps(c9, c10));
+        let mn = _mm_min_ps(_mm256_castps256_ps128(mn), _mm256_extractf128_ps::<1>(mn));
+        let mx = _mm_max_ps(_mm256_castps256_ps128(mx), _mm256_extractf128_ps::<1>(mx));
+        let out = _mm_min_ps(_mm_max_ps(out, mn), mx);
+        let mut v = [0.0f32; 4];
+        // SAFETY: v has room for four f32.
+        unsafe { _mm_storeu_ps(v.as_mut_ptr(), out) };
+        [v[0], v[1], v[2]]
     }
 }
 
@@ -1358,6 +1639,104 @@ impl<'a> Jakob2019<'a> {
             coefficients,
             scale,
             delta_e: self.fitter.delta_e_scaled(&coefficients, scale, rgb),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn random_rgb(n: usize) -> Vec<[f32; 3]> {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 40) as f32 / (1u64 << 24) as f32
+        };
+        (0..n)
+            .map(|i| {
+                let c = [next(), next(), next()];
+                // Half pushed towards black and saturation; some exact
+                // edges (0, 1) and ties.
+                match i % 4 {
+                    0 => c,
+                    1 => c.map(|v| v.powi(4)),
+                    2 => [c[0], 0.0, 1.0],
+                    _ => [c[0], c[0], c[1]],
+                }
+            })
+            .collect()
+    }
+
+    /// The AVX2 kernels against the scalar references they replace, each
+    /// on the same input: the tricubic sum (R / z at the three sample
+    /// wavelengths) to 1e-6 relative (measured 3.3e-7), the sigmoid to 1e-5
+    /// relative (measured 4.8e-6: the quadratic's terms reach ±1e3 and
+    /// cancel, so FMA vs separate rounding shows).  End to end the spectra agree to 1e-4
+    /// absolute: S⁻¹ of values near 0 or 1 amplifies f32 rounding-order
+    /// differences in the coefficients.
+    #[test]
+    fn simd_kernels_match_the_scalar_reference() {
+        if !use_avx2() {
+            return; // Nothing to compare on this CPU.
+        }
+        let table = Table::srgb();
+        let t =
+            normalised_wavelengths(&(0..37).map(|i| 360.0 + 13.0 * i as f32).collect::<Vec<_>>());
+        let rgbs = random_rgb(4000);
+        let mut fast = vec![0.0f32; rgbs.len() * t.len()];
+        table.spectra_f32(&rgbs, &t, &mut fast).unwrap();
+        let (mut worst_u, mut worst_s, mut worst_e2e) = (0.0f32, 0.0f32, 0.0f32);
+        let rel = |g: f32, w: f32| (g - w).abs() / w.abs().max(f32::MIN_POSITIVE);
+        for (rgb, got) in rgbs.iter().zip(fast.chunks_exact(t.len())) {
+            let c = table.lookup_f32_with(*rgb, |table, l, x, y, z| {
+                let (runs, flat) = tricubic_runs(table, l, x, y, z);
+                let u = runs.combine(flat);
+                // SAFETY: AVX2 + FMA checked above; runs inside `flat`.
+                let v = unsafe { runs.combine_avx2(flat) };
+                for q in 0..3 {
+                    worst_u = worst_u.max(rel(v[q], u[q]));
+                }
+                u
+            });
+            let mut want = vec![0.0f32; t.len()];
+            let mut simd = vec![0.0f32; t.len()];
+            eval_normalised_f32_scalar(c, &t, &mut want);
+            // SAFETY: AVX2 + FMA checked above.
+            unsafe { eval_normalised_avx2(c, &t, &mut simd) };
+            for ((g, s), w) in got.iter().zip(&simd).zip(&want) {
+                worst_s = worst_s.max(rel(*s, *w));
+                worst_e2e = worst_e2e.max((g - w).abs());
+            }
+        }
+        println!(
+            "SIMD vs scalar: tricubic {worst_u:e}, sigmoid {worst_s:e} relative; spectra {worst_e2e:e} absolute"
+        );
+        assert!(worst_u <= 1e-6, "tricubic {worst_u}");
+        assert!(worst_s <= 1e-5, "sigmoid {worst_s}");
+        assert!(worst_e2e <= 1e-4, "spectra {worst_e2e}");
+        assert!(table.spectra_f32(&rgbs, &t, &mut fast[1..]).is_err());
+    }
+
+    /// The f32 fast path gives the f64 lookup's spectrum to f32 precision.
+    #[test]
+    fn f32_lookup_matches_the_f64_lookup() {
+        let table = Table::srgb();
+        let wl: Vec<f32> = (0..81).map(|i| 380.0 + 5.0 * i as f32).collect();
+        let t = normalised_wavelengths(&wl);
+        let mut out = vec![0.0f32; wl.len()];
+        for rgb in random_rgb(2000) {
+            let c64 = table.lookup(rgb.map(f64::from));
+            eval_normalised_f32(table.lookup_f32(rgb), &t, &mut out);
+            for (&l, &v) in wl.iter().zip(&out) {
+                let want = c64.eval(l as f64);
+                assert!(
+                    (v as f64 - want).abs() < 2e-4,
+                    "{rgb:?} at {l}: {v} vs {want}"
+                );
+            }
         }
     }
 }

@@ -11,6 +11,7 @@ mod convert;
 mod input;
 mod output;
 mod plot;
+mod render;
 mod rows;
 mod upsample;
 
@@ -79,6 +80,8 @@ enum Command {
     Upsample(upsample::UpsampleArgs),
     /// Plot spectra in their own colours and their CIE 1931 chromaticities (PNG or SVG).
     Plot(plot::PlotArgs),
+    /// Render a scene (OpenGL fixed-function lighting, RGB or spectral) to PNG or EXR.
+    Render(render::RenderArgs),
 }
 
 /// Output formats.
@@ -322,6 +325,7 @@ pub fn run() -> i32 {
         Command::List(a) => list(a),
         Command::Upsample(a) => upsample::run(a),
         Command::Plot(a) => plot::run(a),
+        Command::Render(a) => render::run(a),
     };
     match result {
         Ok(()) => 0,

@@ -355,7 +355,23 @@ pub fn shade<C: Channels>(
     factors: &[LightFactors],
 ) -> C {
     let mut out = material.emission.clone();
-    for i in 0..out.channels() {
+    shade_channels(material, scene_ambient, lights, factors, |i, c| {
+        out.set(i, c)
+    });
+    out
+}
+
+/// The one channel loop of the equation: channel i's value goes to
+/// `sink(i, value)`, so a spectral render can fold it into XYZ without
+/// storing the spectrum.
+pub fn shade_channels<C: Channels>(
+    material: &Material<C>,
+    scene_ambient: &C,
+    lights: &[Light<C>],
+    factors: &[LightFactors],
+    mut sink: impl FnMut(usize, f64),
+) {
+    for i in 0..scene_ambient.channels() {
         let am = material.ambient.get(i);
         let (dm, sm) = (material.diffuse.get(i), material.specular.get(i));
         let mut c = material.emission.get(i) + am * scene_ambient.get(i);
@@ -364,9 +380,8 @@ pub fn shade<C: Channels>(
                 + f.diffuse * dm * light.diffuse.get(i)
                 + f.specular * sm * light.specular.get(i);
         }
-        out.set(i, c);
+        sink(i, c);
     }
-    out
 }
 
 /// A lit scene's fixed part: lights in eye space, the light model, the
@@ -434,24 +449,52 @@ impl<C: Channels> Lighting<C> {
         })
     }
 
-    /// The colour of eye-space point `p` with unit normal `n` seen from
-    /// `face` (unclamped).  One-sided lighting lights both faces as the
-    /// front, as GL does.
-    pub fn shade(&self, p: DVec3, n: DVec3, face: Face) -> C {
-        let (material, n) = match (face, self.model.two_sided) {
+    /// The material and normal that light `face` (two-sided lighting lights
+    /// back faces with the back material and −N; one-sided lights both
+    /// faces as the front, as GL does).
+    pub fn side(&self, n: DVec3, face: Face) -> (&Material<C>, DVec3) {
+        match (face, self.model.two_sided) {
             (Face::Back, true) => (&self.back, -n),
             _ => (&self.front, n),
-        };
+        }
+    }
+
+    /// Every light's factors at eye-space point `p` with unit normal `n`
+    /// (as [`side`](Self::side) gives it) under `material`.
+    pub fn factors(
+        &self,
+        material: &Material<C>,
+        p: DVec3,
+        n: DVec3,
+    ) -> [LightFactors; MAX_LIGHTS] {
         let mut factors = [LightFactors::default(); MAX_LIGHTS];
         for (f, light) in factors.iter_mut().zip(&self.lights) {
             *f = light_factors(light, p, n, material.shininess, self.model.local_viewer);
         }
+        factors
+    }
+
+    /// The colour of eye-space point `p` with unit normal `n` seen from
+    /// `face` (unclamped).
+    pub fn shade(&self, p: DVec3, n: DVec3, face: Face) -> C {
+        let (material, n) = self.side(n, face);
+        let factors = self.factors(material, p, n);
         shade(
             material,
             &self.model.ambient,
             &self.lights,
             &factors[..self.lights.len()],
         )
+    }
+
+    /// [`shade_channels`] with this scene's ambient and lights.
+    pub fn shade_into(
+        &self,
+        material: &Material<C>,
+        factors: &[LightFactors],
+        sink: impl FnMut(usize, f64),
+    ) {
+        shade_channels(material, &self.model.ambient, &self.lights, factors, sink)
     }
 }
 

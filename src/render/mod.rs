@@ -3,4 +3,8 @@
 //! Data flows one way: the renderer calls the colour core (spectra,
 //! tristimulus, models), never the reverse.
 
+pub mod colour;
+pub mod frame;
+pub mod geometry;
 pub mod lighting;
+pub mod scene;

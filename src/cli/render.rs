@@ -1,0 +1,147 @@
+//! `prism render`: a scene file → PNG or OpenEXR.
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+
+use clap::{Args, ValueEnum};
+use prism::render::frame::render;
+use prism::render::scene::{MAX_IMAGE_SIDE, Mode, Scene, Shading};
+
+use super::{CliError, CliResult};
+
+#[derive(Args, Debug)]
+pub struct RenderArgs {
+    /// The scene (JSON; format in the README).
+    pub scene: PathBuf,
+    /// Output image: .png (8-bit) or .exr (linear float), written atomically.
+    #[arg(short, long)]
+    pub output: PathBuf,
+    /// Override the scene's render.mode.
+    #[arg(long, value_enum)]
+    pub mode: Option<ModeArg>,
+    /// Override the scene's render.shading.
+    #[arg(long, value_enum)]
+    pub shading: Option<ShadingArg>,
+    /// Override the scene's image.width.
+    #[arg(long)]
+    pub width: Option<u32>,
+    /// Override the scene's image.height.
+    #[arg(long)]
+    pub height: Option<u32>,
+    /// Override the scene's render.wavelengths (spectral mode).
+    #[arg(long)]
+    pub wavelengths: Option<usize>,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug)]
+pub enum ModeArg {
+    Rgb,
+    Spectral,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug)]
+pub enum ShadingArg {
+    Wireframe,
+    Flat,
+    Gouraud,
+    Phong,
+}
+
+pub fn run(a: RenderArgs) -> CliResult<()> {
+    let ext = a
+        .output
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    if !matches!(ext.as_deref(), Some("png" | "exr")) {
+        return Err(CliError::usage(format!(
+            "output '{}': expected a .png or .exr file name",
+            a.output.display()
+        )));
+    }
+    for (v, what) in [(a.width, "--width"), (a.height, "--height")] {
+        if let Some(v) = v
+            && !(1..=MAX_IMAGE_SIDE).contains(&v)
+        {
+            return Err(CliError::usage(format!(
+                "{what} {v}: expected 1..={MAX_IMAGE_SIDE} pixels"
+            )));
+        }
+    }
+    let shown = a.scene.display().to_string();
+    let mut scene =
+        Scene::from_file(&a.scene).map_err(|e| CliError::data(format!("{shown}: {e}")))?;
+    if let Some(m) = a.mode {
+        scene.render.mode = match m {
+            ModeArg::Rgb => Mode::Rgb,
+            ModeArg::Spectral => Mode::Spectral,
+        };
+    }
+    if let Some(s) = a.shading {
+        scene.render.shading = match s {
+            ShadingArg::Wireframe => Shading::Wireframe,
+            ShadingArg::Flat => Shading::Flat,
+            ShadingArg::Gouraud => Shading::Gouraud,
+            ShadingArg::Phong => Shading::Phong,
+        };
+    }
+    if let Some(w) = a.width {
+        scene.image.width = w;
+    }
+    if let Some(h) = a.height {
+        scene.image.height = h;
+    }
+    if let Some(n) = a.wavelengths {
+        scene.render.wavelengths = n;
+    }
+    scene
+        .validate()
+        .map_err(|e| CliError::data(format!("{shown}: {e}")))?;
+    let rows = scene.image.height as u64;
+    let bar = (std::io::stderr().is_terminal() && rows * scene.image.width as u64 > 1 << 20)
+        .then(|| indicatif::ProgressBar::new(rows));
+    let progress = |n: u64| {
+        if let Some(b) = &bar {
+            b.inc(n);
+        }
+    };
+    let rendered =
+        render(&scene, &progress).map_err(|e| CliError::data(format!("{shown}: {e}")))?;
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    for w in &rendered.warnings {
+        eprintln!("prism: warning: {shown}: {w}");
+    }
+    write_atomic(&a.output, |tmp| rendered.frame.write(tmp))
+}
+
+/// Write into a temporary file beside `path` (same extension), then rename
+/// it over `path`: no partial output on failure.
+fn write_atomic(path: &Path, write: impl FnOnce(&Path) -> Result<(), String>) -> CliResult<()> {
+    let shown = path.display();
+    let fail = |e: &dyn std::fmt::Display| {
+        CliError::data(format!(
+            "cannot write output file '{shown}': {e}; expected a writable file path"
+        ))
+    };
+    if path.is_dir() {
+        return Err(fail(&"it is a directory"));
+    }
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let suffix = format!(
+        ".{}",
+        path.extension().and_then(|e| e.to_str()).unwrap_or("png")
+    );
+    let tmp = tempfile::Builder::new()
+        .prefix(".prism-render-")
+        .suffix(&suffix)
+        .tempfile_in(dir)
+        .map_err(|e| fail(&e))?;
+    write(tmp.path()).map_err(|e| fail(&e))?;
+    tmp.persist(path).map_err(|e| fail(&e.error))?;
+    Ok(())
+}

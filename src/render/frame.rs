@@ -1,0 +1,751 @@
+//! The renderer: primary visibility by ray casting in eye space, lighting by
+//! [`super::lighting`] per pixel (phong) or per vertex (gouraud, flat,
+//! wireframe), on three channels (`rgb`) or per wavelength (`spectral`);
+//! rayon over rows; PNG and OpenEXR out.
+//!
+//! What the shading modes mean is OpenGL's: `gouraud` lights the vertices
+//! and interpolates the clamped colours, `flat` takes the provoking (last)
+//! vertex's colour for the whole triangle, `wireframe` draws the edges
+//! (all of them: no hidden-line removal, as glPolygonMode(GL_LINE)) with
+//! their lit vertex colours, `phong` lights every pixel with the
+//! interpolated normal, and exact spheres.  `shadows` casts a ray to each
+//! light; a shadowed light keeps its ambient term.
+
+use std::path::Path;
+
+use glam::{DMat4, DVec3, DVec4};
+use rayon::prelude::*;
+
+use super::colour::{RgbContext, Role, SpectralContext, srgb};
+use super::geometry::{Hit, Mesh, Sphere};
+use super::lighting::{
+    Channels, Face, Light, LightFactors, LightModel, LightSpace, Lighting, MAX_LIGHTS, Material,
+};
+use super::scene::{
+    ColourSpec, MaterialSpec, Mode, Scene, Shading, Shape, Space, default_material_colour,
+};
+
+/// A rendered image: per pixel, linear RGB (row-major, top row first):
+/// `rgb` mode the clamped values a GL framebuffer holds; `spectral` mode
+/// linear sRGB, unclamped.
+#[derive(Debug, Clone)]
+pub struct Frame {
+    pub width: u32,
+    pub height: u32,
+    pub mode: Mode,
+    pub pixels: Vec<[f32; 3]>,
+}
+
+/// A render with the notes it produced (e.g. RGB colours the upsampling
+/// doesn't reproduce).
+#[derive(Debug, Clone)]
+pub struct Rendered {
+    pub frame: Frame,
+    pub warnings: Vec<String>,
+}
+
+/// How a pixel's colour is formed from lit channels.
+trait Output: Sync {
+    type C: Channels + Send + Sync;
+    /// The colour of channels produced by `shade` (clamped RGB, or XYZ).
+    fn colour(
+        &self,
+        lighting: &Lighting<Self::C>,
+        material: &Material<Self::C>,
+        factors: &[LightFactors],
+    ) -> [f64; 3];
+}
+
+struct RgbOut;
+impl Output for RgbOut {
+    type C = [f64; 3];
+    fn colour(
+        &self,
+        lighting: &Lighting<[f64; 3]>,
+        material: &Material<[f64; 3]>,
+        factors: &[LightFactors],
+    ) -> [f64; 3] {
+        let mut c = [0.0; 3];
+        lighting.shade_into(material, factors, |i, v| c[i] = v.clamp(0.0, 1.0));
+        c
+    }
+}
+
+struct SpectralOut<'a>(&'a SpectralContext);
+impl Output for SpectralOut<'_> {
+    type C = Vec<f64>;
+    fn colour(
+        &self,
+        lighting: &Lighting<Vec<f64>>,
+        material: &Material<Vec<f64>>,
+        factors: &[LightFactors],
+    ) -> [f64; 3] {
+        let w = &self.0.weights;
+        let mut xyz = [0.0; 3];
+        lighting.shade_into(material, factors, |i, v| {
+            for c in 0..3 {
+                xyz[c] += v * w[i][c];
+            }
+        });
+        xyz
+    }
+}
+
+/// Eye-space geometry and per-material lighting on channels `C`.
+struct World<C> {
+    meshes: Vec<Mesh>,
+    spheres: Vec<Sphere>,
+    lightings: Vec<Lighting<C>>,
+    shadows: bool,
+}
+
+impl<C: Channels> World<C> {
+    fn hit(&self, o: DVec3, d: DVec3, t_min: f64, t_max: f64) -> Option<Hit> {
+        let mut best: Option<Hit> = None;
+        let mut far = t_max;
+        for (i, m) in self.meshes.iter().enumerate() {
+            if let Some(h) = m.intersect(i, o, d, t_min, far) {
+                far = h.t;
+                best = Some(h);
+            }
+        }
+        for s in &self.spheres {
+            if let Some(h) = s.intersect(o, d, t_min, far) {
+                far = h.t;
+                best = Some(h);
+            }
+        }
+        best
+    }
+
+    /// The lighting factors at `p` (normal `n` as seen from `face`), with
+    /// shadowed lights' diffuse and specular removed.
+    fn factors(
+        &self,
+        lighting: &Lighting<C>,
+        p: DVec3,
+        n: DVec3,
+        face: Face,
+    ) -> (usize, [LightFactors; MAX_LIGHTS], bool) {
+        let (material, n_lit) = lighting.side(n, face);
+        let mut f = lighting.factors(material, p, n_lit);
+        if self.shadows {
+            let eps = 1e-7 * (1.0 + p.length());
+            let origin = p + n_lit * eps;
+            for (fi, light) in f.iter_mut().zip(&lighting.lights) {
+                let (dir, dist) = if light.position.w == 0.0 {
+                    (light.position.truncate().normalize_or_zero(), f64::INFINITY)
+                } else {
+                    let to = light.position.truncate() / light.position.w - origin;
+                    (to.normalize_or_zero(), to.length())
+                };
+                if dir != DVec3::ZERO && self.hit(origin, dir, eps, dist).is_some() {
+                    fi.diffuse = 0.0;
+                    fi.specular = 0.0;
+                }
+            }
+        }
+        (
+            lighting.lights.len(),
+            f,
+            face == Face::Back && lighting.model.two_sided,
+        )
+    }
+
+    fn lit<O: Output<C = C>>(
+        &self,
+        out: &O,
+        material_id: usize,
+        p: DVec3,
+        n: DVec3,
+        face: Face,
+    ) -> [f64; 3] {
+        let lighting = &self.lightings[material_id];
+        let (count, f, back) = self.factors(lighting, p, n, face);
+        let material = if back {
+            &lighting.back
+        } else {
+            &lighting.front
+        };
+        out.colour(lighting, material, &f[..count])
+    }
+}
+
+/// Per-vertex colours of a mesh (front and back), for gouraud, flat and
+/// wireframe.
+fn vertex_colours<C: Channels, O: Output<C = C>>(
+    world: &World<C>,
+    out: &O,
+    mesh: &Mesh,
+) -> [Vec<[f64; 3]>; 2] {
+    [Face::Front, Face::Back].map(|face| {
+        mesh.positions
+            .iter()
+            .zip(&mesh.normals)
+            .map(|(p, n)| world.lit(out, mesh.material, *p, *n, face))
+            .collect()
+    })
+}
+
+/// gluLookAt: rows s, u, −f with f = normalize(center − eye),
+/// s = normalize(f × up), u = s × f, then the translation by −eye.
+pub fn look_at(eye: DVec3, center: DVec3, up: DVec3) -> DMat4 {
+    let f = (center - eye).normalize();
+    let s = f.cross(up).normalize();
+    let u = s.cross(f);
+    DMat4::from_cols(
+        DVec4::new(s.x, u.x, -f.x, 0.0),
+        DVec4::new(s.y, u.y, -f.y, 0.0),
+        DVec4::new(s.z, u.z, -f.z, 0.0),
+        DVec4::new(-s.dot(eye), -u.dot(eye), f.dot(eye), 1.0),
+    )
+}
+
+struct Camera {
+    view: DMat4,
+    /// Perspective: (tan(fovy/2)·aspect, tan(fovy/2), near, far); ortho:
+    /// l, r, b, t, near, far.
+    projection: Projection,
+    width: u32,
+    height: u32,
+}
+
+enum Projection {
+    Perspective {
+        right: f64,
+        top: f64,
+        near: f64,
+        far: f64,
+    },
+    Ortho([f64; 6]),
+}
+
+impl Camera {
+    fn new(scene: &Scene) -> Camera {
+        let c = &scene.camera;
+        let view = look_at(
+            DVec3::from_array(c.eye),
+            DVec3::from_array(c.center),
+            DVec3::from_array(c.up),
+        );
+        let (w, h) = (scene.image.width, scene.image.height);
+        let projection = match (&c.perspective, &c.ortho) {
+            (Some(p), _) => {
+                let top = p.near * (p.fovy.to_radians() / 2.0).tan();
+                Projection::Perspective {
+                    right: top * w as f64 / h as f64,
+                    top,
+                    near: p.near,
+                    far: p.far,
+                }
+            }
+            (None, Some(o)) => Projection::Ortho(*o),
+            (None, None) => unreachable!("validated: one projection"),
+        };
+        Camera {
+            view,
+            projection,
+            width: w,
+            height: h,
+        }
+    }
+
+    /// Eye-space ray through pixel (i, j)'s centre, and its t range (the
+    /// near and far planes): x = l + (i + ½)(r − l)/W, y = t − (j + ½)(t − b)/H.
+    fn ray(&self, i: u32, j: u32) -> (DVec3, DVec3, f64, f64) {
+        let (fx, fy) = (
+            (i as f64 + 0.5) / self.width as f64,
+            (j as f64 + 0.5) / self.height as f64,
+        );
+        match self.projection {
+            Projection::Perspective {
+                right,
+                top,
+                near,
+                far,
+            } => {
+                let d = DVec3::new(-right + fx * 2.0 * right, top - fy * 2.0 * top, -near);
+                (DVec3::ZERO, d, 1.0, far / near)
+            }
+            Projection::Ortho([l, r, b, t, n, f]) => (
+                DVec3::new(l + fx * (r - l), t - fy * (t - b), 0.0),
+                DVec3::new(0.0, 0.0, -1.0),
+                n,
+                f,
+            ),
+        }
+    }
+
+    /// Pixel coordinates (continuous, pixel centres at +½) and depth of an
+    /// eye-space point; None behind the near plane.
+    fn project(&self, p: DVec3) -> Option<(f64, f64, f64)> {
+        let (w, h) = (self.width as f64, self.height as f64);
+        match self.projection {
+            Projection::Perspective {
+                right, top, near, ..
+            } => {
+                if -p.z < near {
+                    return None;
+                }
+                let (x, y) = (p.x * near / -p.z, p.y * near / -p.z);
+                Some((
+                    (x + right) / (2.0 * right) * w,
+                    (top - y) / (2.0 * top) * h,
+                    -p.z,
+                ))
+            }
+            Projection::Ortho([l, r, b, t, ..]) => {
+                Some(((p.x - l) / (r - l) * w, (t - p.y) / (t - b) * h, -p.z))
+            }
+        }
+    }
+}
+
+fn object_matrix(o: &super::scene::ObjectSpec) -> DMat4 {
+    let mut m = o.transform.matrix();
+    if o.shape == Shape::Sphere {
+        let c = DVec3::from_array(o.center.unwrap_or([0.0; 3]));
+        m = m
+            * DMat4::from_translation(c)
+            * DMat4::from_scale(DVec3::splat(o.radius.unwrap_or(1.0)));
+    }
+    m
+}
+
+fn load_obj(path: &Path, material: usize, to_eye: &DMat4) -> Result<Mesh, String> {
+    let (models, _) = tobj::load_obj(
+        path,
+        &tobj::LoadOptions {
+            triangulate: true,
+            single_index: true,
+            ..Default::default()
+        },
+    )
+    .map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut positions = Vec::new();
+    let mut normals = Vec::new();
+    let mut triangles = Vec::new();
+    for m in models {
+        let mesh = m.mesh;
+        let base = positions.len() as u32;
+        let p: Vec<DVec3> = mesh
+            .positions
+            .chunks_exact(3)
+            .map(|c| DVec3::new(c[0] as f64, c[1] as f64, c[2] as f64))
+            .collect();
+        let tris: Vec<[u32; 3]> = mesh
+            .indices
+            .chunks_exact(3)
+            .map(|c| [c[0], c[1], c[2]])
+            .collect();
+        let mut n: Vec<DVec3> = if mesh.normals.len() == mesh.positions.len() {
+            mesh.normals
+                .chunks_exact(3)
+                .map(|c| DVec3::new(c[0] as f64, c[1] as f64, c[2] as f64))
+                .collect()
+        } else {
+            // Smooth normals: area-weighted face normals at each vertex.
+            let mut n = vec![DVec3::ZERO; p.len()];
+            for t in &tris {
+                let [a, b, c] = t.map(|v| p[v as usize]);
+                let f = (b - a).cross(c - a);
+                for v in t {
+                    n[*v as usize] += f;
+                }
+            }
+            n
+        };
+        for v in n.iter_mut() {
+            *v = v.normalize_or_zero();
+        }
+        if tris.iter().flatten().any(|&v| v as usize >= p.len()) {
+            return Err(format!(
+                "{}: a face indexes a missing vertex",
+                path.display()
+            ));
+        }
+        positions.extend(p);
+        normals.append(&mut n);
+        triangles.extend(tris.iter().map(|t| t.map(|v| v + base)));
+    }
+    if triangles.is_empty() {
+        return Err(format!("{}: no faces", path.display()));
+    }
+    Ok(Mesh::new(&positions, &normals, triangles, material, to_eye))
+}
+
+/// Resolve every scene colour on channels `C` with `resolve`.
+fn lightings<C: Channels>(
+    scene: &Scene,
+    view: &DMat4,
+    resolve: &mut dyn FnMut(&ColourSpec, Role, &str) -> Result<C, String>,
+) -> Result<(Vec<Lighting<C>>, Vec<String>), String> {
+    let black = resolve(&ColourSpec::Rgb([0.0; 3]), Role::Emission, "black")?;
+    let lights =
+        scene
+            .lights
+            .iter()
+            .enumerate()
+            .map(|(i, l)| {
+                let p = |k: &str| format!("lights[{i}].{k}");
+                let on = if i == 0 { 1.0 } else { 0.0 };
+                let colour = |c: &Option<ColourSpec>,
+                              default: f64,
+                              k: &str,
+                              resolve: &mut dyn FnMut(
+                    &ColourSpec,
+                    Role,
+                    &str,
+                ) -> Result<C, String>| {
+                    resolve(
+                        c.as_ref().unwrap_or(&ColourSpec::Rgb([default; 3])),
+                        Role::Emission,
+                        &p(k),
+                    )
+                };
+                let gl = Light::<[f64; 3]>::gl_default(i);
+                Ok(Light {
+                    ambient: colour(&l.ambient, 0.0, "ambient", resolve)?,
+                    diffuse: colour(&l.diffuse, on, "diffuse", resolve)?,
+                    specular: colour(&l.specular, on, "specular", resolve)?,
+                    position: l.position.map_or(gl.position, DVec4::from_array),
+                    spot_direction: l
+                        .spot_direction
+                        .map_or(gl.spot_direction, DVec3::from_array),
+                    spot_exponent: l.spot_exponent.unwrap_or(gl.spot_exponent),
+                    spot_cutoff: l.spot_cutoff.unwrap_or(gl.spot_cutoff),
+                    attenuation: [
+                        l.constant_attenuation.unwrap_or(1.0),
+                        l.linear_attenuation.unwrap_or(0.0),
+                        l.quadratic_attenuation.unwrap_or(0.0),
+                    ],
+                    space: match l.space {
+                        Space::Eye => LightSpace::Eye,
+                        Space::World => LightSpace::World,
+                    },
+                })
+            })
+            .collect::<Result<Vec<_>, String>>()?;
+    let model = LightModel {
+        ambient: resolve(
+            &scene.light_model.ambient,
+            Role::Emission,
+            "light_model.ambient",
+        )?,
+        local_viewer: scene.light_model.local_viewer,
+        two_sided: scene.light_model.two_sided,
+    };
+    let _ = black;
+    let material = |m: &MaterialSpec,
+                    path: &str,
+                    resolve: &mut dyn FnMut(&ColourSpec, Role, &str) -> Result<C, String>|
+     -> Result<Material<C>, String> {
+        let mut field = |c: &Option<ColourSpec>, k: &str, role: Role| {
+            resolve(
+                c.as_ref().unwrap_or(&default_material_colour(k)),
+                role,
+                &format!("{path}.{k}"),
+            )
+        };
+        Ok(Material {
+            ambient: field(&m.ambient, "ambient", Role::Reflectance)?,
+            diffuse: field(&m.diffuse, "diffuse", Role::Reflectance)?,
+            specular: field(&m.specular, "specular", Role::Reflectance)?,
+            emission: field(&m.emission, "emission", Role::Emission)?,
+            shininess: m.shininess.unwrap_or(0.0),
+        })
+    };
+    let mut out = Vec::new();
+    for (name, m) in &scene.materials {
+        let path = format!("materials.{name}");
+        let front = material(m, &path, resolve)?;
+        let back = match &m.back {
+            Some(b) => material(b, &format!("{path}.back"), resolve)?,
+            None => front.clone(),
+        };
+        out.push(
+            Lighting::new(&lights, model.clone(), front, back, view)
+                .map_err(|e| format!("{path}: {e}"))?,
+        );
+    }
+    Ok((out, Vec::new()))
+}
+
+fn geometry(
+    scene: &Scene,
+    view: &DMat4,
+    exact_spheres: bool,
+) -> Result<(Vec<Mesh>, Vec<Sphere>), String> {
+    let names: Vec<&String> = scene.materials.keys().collect();
+    let mut meshes = Vec::new();
+    let mut spheres = Vec::new();
+    for (i, o) in scene.objects.iter().enumerate() {
+        let material = names
+            .iter()
+            .position(|n| **n == o.material)
+            .expect("validated");
+        let to_eye = *view * object_matrix(o);
+        match o.shape {
+            Shape::Sphere if exact_spheres => spheres.push(Sphere::new(material, &to_eye)),
+            Shape::Sphere => meshes.push(Mesh::sphere(
+                o.slices.unwrap_or(32),
+                o.stacks.unwrap_or(16),
+                material,
+                &to_eye,
+            )),
+            Shape::Quad => meshes.push(Mesh::quad(material, &to_eye)),
+            Shape::Box => meshes.push(Mesh::cube(material, &to_eye)),
+            Shape::Mesh => {
+                let file = o.file.as_deref().expect("validated");
+                meshes.push(
+                    load_obj(&scene.base_dir.join(file), material, &to_eye)
+                        .map_err(|e| format!("objects[{i}].file: {e}"))?,
+                );
+            }
+        }
+    }
+    Ok((meshes, spheres))
+}
+
+/// Render `scene`; `progress(rows_done)` is called as rows finish.
+pub fn render(scene: &Scene, progress: &(dyn Fn(u64) + Sync)) -> Result<Rendered, String> {
+    let camera = Camera::new(scene);
+    let mut warnings = Vec::new();
+    let base = scene.base_dir.clone();
+    match scene.render.mode {
+        Mode::Rgb => {
+            let ctx = RgbContext::new()?;
+            let mut resolve = |c: &ColourSpec, role: Role, path: &str| {
+                ctx.rgb(c, role, &base).map_err(|e| format!("{path}: {e}"))
+            };
+            let (lightings, w) = lightings(scene, &camera.view, &mut resolve)?;
+            warnings.extend(w);
+            let background = match &scene.background {
+                Some(b) => ctx
+                    .rgb(b, Role::Emission, &base)
+                    .map_err(|e| format!("background: {e}"))?,
+                None => [0.0; 3],
+            };
+            let frame = render_with(
+                scene,
+                &camera,
+                lightings,
+                &RgbOut,
+                background.map(|v| v.clamp(0.0, 1.0)),
+                progress,
+            )?;
+            Ok(Rendered { frame, warnings })
+        }
+        Mode::Spectral => {
+            let ctx = SpectralContext::new(scene.render.wavelengths, scene.render.upsampling)?;
+            let mut resolve = |c: &ColourSpec, role: Role, path: &str| {
+                let (s, de) = ctx
+                    .samples(c, role, &base)
+                    .map_err(|e| format!("{path}: {e}"))?;
+                if de > 0.01 && path != "black" {
+                    warnings.push(format!(
+                        "{path}: the RGB upsampling misses by ΔE2000 {de:.3}"
+                    ));
+                }
+                Ok(s)
+            };
+            let (lightings, w) = lightings(scene, &camera.view, &mut resolve)?;
+            let background = match &scene.background {
+                Some(b) => ctx.xyz(
+                    &ctx.samples(b, Role::Emission, &base)
+                        .map_err(|e| format!("background: {e}"))?
+                        .0,
+                ),
+                None => [0.0; 3],
+            };
+            warnings.extend(w);
+            let mut frame = render_with(
+                scene,
+                &camera,
+                lightings,
+                &SpectralOut(&ctx),
+                background,
+                progress,
+            )?;
+            // XYZ (Y = 1 for white) → linear sRGB.
+            let m = srgb().matrix_xyz_to_rgb();
+            for p in frame.pixels.iter_mut() {
+                let rgb = m * DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64);
+                *p = [rgb.x as f32, rgb.y as f32, rgb.z as f32];
+            }
+            Ok(Rendered { frame, warnings })
+        }
+    }
+}
+
+fn render_with<C: Channels + Send + Sync, O: Output<C = C>>(
+    scene: &Scene,
+    camera: &Camera,
+    lightings: Vec<Lighting<C>>,
+    out: &O,
+    background: [f64; 3],
+    progress: &(dyn Fn(u64) + Sync),
+) -> Result<Frame, String> {
+    let shading = scene.render.shading;
+    let (meshes, spheres) = geometry(scene, &camera.view, shading == Shading::Phong)?;
+    let world = World {
+        meshes,
+        spheres,
+        lightings,
+        shadows: scene.render.shadows,
+    };
+    let (w, h) = (camera.width, camera.height);
+    let bg = background.map(|v| v as f32);
+    let mut pixels = vec![bg; w as usize * h as usize];
+    let per_vertex: Vec<[Vec<[f64; 3]>; 2]> = if shading == Shading::Phong {
+        Vec::new()
+    } else {
+        world
+            .meshes
+            .par_iter()
+            .map(|m| vertex_colours(&world, out, m))
+            .collect()
+    };
+    if shading == Shading::Wireframe {
+        draw_wireframe(camera, &world.meshes, &per_vertex, &mut pixels);
+        progress(h as u64);
+    } else {
+        pixels
+            .par_chunks_mut(w as usize)
+            .enumerate()
+            .for_each(|(j, row)| {
+                for (i, px) in row.iter_mut().enumerate() {
+                    let (o, d, t0, t1) = camera.ray(i as u32, j as u32);
+                    let Some(hit) = world.hit(o, d, t0, t1) else {
+                        continue;
+                    };
+                    let face = if hit.front { Face::Front } else { Face::Back };
+                    let c = match (shading, hit.triangle) {
+                        (Shading::Phong, _) | (_, None) => {
+                            world.lit(out, hit.material, hit.point, hit.normal, face)
+                        }
+                        (_, Some((mi, ti, u, v))) => {
+                            let side = &per_vertex[mi][(face == Face::Back) as usize];
+                            let [a, b, c] =
+                                world.meshes[mi].triangles[ti].map(|x| side[x as usize]);
+                            if shading == Shading::Flat {
+                                c // the provoking vertex: the triangle's last
+                            } else {
+                                [0, 1, 2].map(|k| a[k] * (1.0 - u - v) + b[k] * u + c[k] * v)
+                            }
+                        }
+                    };
+                    *px = c.map(|v| v as f32);
+                }
+                progress(1);
+            });
+    }
+    Ok(Frame {
+        width: w,
+        height: h,
+        mode: scene.render.mode,
+        pixels,
+    })
+}
+
+/// Every mesh edge as a 1-pixel line (DDA), colours and depth interpolated
+/// along it, nearest line wins; front colours (a line has no facing).
+fn draw_wireframe(
+    camera: &Camera,
+    meshes: &[Mesh],
+    colours: &[[Vec<[f64; 3]>; 2]],
+    pixels: &mut [[f32; 3]],
+) {
+    let (w, h) = (camera.width as i64, camera.height as i64);
+    let mut depth = vec![f64::INFINITY; pixels.len()];
+    for (mesh, col) in meshes.iter().zip(colours) {
+        let mut edges: Vec<(u32, u32)> = mesh
+            .triangles
+            .iter()
+            .flat_map(|t| [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])])
+            .map(|(a, b)| (a.min(b), a.max(b)))
+            .collect();
+        edges.sort_unstable();
+        edges.dedup();
+        for (a, b) in edges {
+            let (Some(pa), Some(pb)) = (
+                camera.project(mesh.positions[a as usize]),
+                camera.project(mesh.positions[b as usize]),
+            ) else {
+                continue;
+            };
+            let (ca, cb) = (col[0][a as usize], col[0][b as usize]);
+            let steps = (pb.0 - pa.0).abs().max((pb.1 - pa.1).abs()).ceil().max(1.0) as i64;
+            for s in 0..=steps {
+                let f = s as f64 / steps as f64;
+                let (x, y, z) = (
+                    pa.0 + (pb.0 - pa.0) * f,
+                    pa.1 + (pb.1 - pa.1) * f,
+                    pa.2 + (pb.2 - pa.2) * f,
+                );
+                let (i, j) = (x.floor() as i64, y.floor() as i64);
+                if i < 0 || j < 0 || i >= w || j >= h {
+                    continue;
+                }
+                let k = (j * w + i) as usize;
+                if z < depth[k] {
+                    depth[k] = z;
+                    pixels[k] = [0, 1, 2].map(|c| (ca[c] + (cb[c] - ca[c]) * f) as f32);
+                }
+            }
+        }
+    }
+}
+
+impl Frame {
+    /// 8-bit RGB: `rgb` mode the clamped values as stored (a GL
+    /// framebuffer's), `spectral` mode sRGB-encoded and clipped.
+    pub fn to_rgb8(&self) -> Vec<u8> {
+        let tf = srgb().transfer();
+        self.pixels
+            .iter()
+            .flat_map(|p| {
+                p.map(|v| {
+                    let v = v as f64;
+                    let e = if self.mode == Mode::Spectral {
+                        tf.encode(v)
+                    } else {
+                        v
+                    };
+                    (e.clamp(0.0, 1.0) * 255.0).round() as u8
+                })
+            })
+            .collect()
+    }
+
+    /// Write PNG (8-bit) or OpenEXR (linear f32) by the extension.
+    pub fn write(&self, path: &Path) -> Result<(), String> {
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
+        match ext.as_deref() {
+            Some("png") => image::save_buffer_with_format(
+                path,
+                &self.to_rgb8(),
+                self.width,
+                self.height,
+                image::ColorType::Rgb8,
+                image::ImageFormat::Png,
+            )
+            .map_err(|e| e.to_string()),
+            Some("exr") => {
+                let w = self.width as usize;
+                exr::prelude::write_rgb_file(path, w, self.height as usize, |x, y| {
+                    let p = self.pixels[y * w + x];
+                    (p[0], p[1], p[2])
+                })
+                .map_err(|e| e.to_string())
+            }
+            _ => Err(format!(
+                "{}: the output must end in .png or .exr",
+                path.display()
+            )),
+        }
+    }
+}

@@ -1,0 +1,444 @@
+//! Scene geometry in eye space: triangle meshes (quads, boxes, OBJ files,
+//! tessellated spheres) with a BVH, and exact spheres; ray intersection.
+//!
+//! Facing follows OpenGL: a triangle is front-facing when its vertices are
+//! counter-clockwise as seen, i.e. its winding normal points at the viewer;
+//! a sphere's outside is its front.
+
+use glam::{DMat3, DMat4, DVec3};
+
+/// A triangle mesh in eye space with per-vertex normals (unit) and one
+/// material.
+#[derive(Debug, Clone)]
+pub struct Mesh {
+    pub positions: Vec<DVec3>,
+    pub normals: Vec<DVec3>,
+    pub triangles: Vec<[u32; 3]>,
+    pub material: usize,
+    bvh: Bvh,
+}
+
+/// An exact sphere (phong shading): the unit sphere under `to_eye`.
+#[derive(Debug, Clone)]
+pub struct Sphere {
+    to_object: DMat4,
+    to_eye: DMat4,
+    normal_to_eye: DMat3,
+    pub material: usize,
+}
+
+/// Where a ray hits.
+#[derive(Debug, Clone, Copy)]
+pub struct Hit {
+    pub t: f64,
+    pub point: DVec3,
+    /// Shading normal (interpolated vertex normals, or the sphere's), unit.
+    pub normal: DVec3,
+    /// Whether the front face is seen.
+    pub front: bool,
+    pub material: usize,
+    /// Mesh, triangle and barycentrics (of vertices 1 and 2), for meshes.
+    pub triangle: Option<(usize, usize, f64, f64)>,
+}
+
+/// Object → eye transform of normals: the inverse transpose.
+fn normal_matrix(m: &DMat4) -> DMat3 {
+    DMat3::from_mat4(*m).inverse().transpose()
+}
+
+impl Mesh {
+    /// A mesh from object-space data, moved to eye space by `to_eye`.
+    pub fn new(
+        positions: &[DVec3],
+        normals: &[DVec3],
+        triangles: Vec<[u32; 3]>,
+        material: usize,
+        to_eye: &DMat4,
+    ) -> Mesh {
+        let nm = normal_matrix(to_eye);
+        let positions: Vec<DVec3> = positions
+            .iter()
+            .map(|p| to_eye.transform_point3(*p))
+            .collect();
+        let normals = normals
+            .iter()
+            .map(|n| (nm * *n).normalize_or_zero())
+            .collect();
+        let bvh = Bvh::build(&positions, &triangles);
+        Mesh {
+            positions,
+            normals,
+            triangles,
+            material,
+            bvh,
+        }
+    }
+
+    /// The square [−1, 1]² in z = 0, normal +z (counter-clockwise from +z).
+    pub fn quad(material: usize, to_eye: &DMat4) -> Mesh {
+        let p = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
+            .map(|(x, y)| DVec3::new(x, y, 0.0));
+        Mesh::new(
+            &p,
+            &[DVec3::Z; 4],
+            vec![[0, 1, 2], [0, 2, 3]],
+            material,
+            to_eye,
+        )
+    }
+
+    /// The cube [−1, 1]³: six quads with their face normals.
+    pub fn cube(material: usize, to_eye: &DMat4) -> Mesh {
+        let mut positions = Vec::new();
+        let mut normals = Vec::new();
+        let mut triangles = Vec::new();
+        for axis in 0..3 {
+            for sign in [-1.0, 1.0] {
+                let n =
+                    DVec3::from_array(std::array::from_fn(|i| if i == axis { sign } else { 0.0 }));
+                // Two tangents with u × v = n, so the quad winds
+                // counter-clockwise seen from outside.
+                let u = DVec3::from_array(std::array::from_fn(|i| {
+                    if i == (axis + 1) % 3 { 1.0 } else { 0.0 }
+                }));
+                let v = n.cross(u);
+                let base = positions.len() as u32;
+                for (a, b) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+                    positions.push(n + u * a + v * b);
+                    normals.push(n);
+                }
+                triangles.push([base, base + 1, base + 2]);
+                triangles.push([base, base + 2, base + 3]);
+            }
+        }
+        Mesh::new(&positions, &normals, triangles, material, to_eye)
+    }
+
+    /// The unit sphere tessellated as gluSphere does: `slices` around z,
+    /// `stacks` from +z to −z, normals radial.
+    pub fn sphere(slices: u32, stacks: u32, material: usize, to_eye: &DMat4) -> Mesh {
+        let mut positions = Vec::new();
+        for j in 0..=stacks {
+            let rho = std::f64::consts::PI * j as f64 / stacks as f64;
+            for i in 0..=slices {
+                let theta = 2.0 * std::f64::consts::PI * i as f64 / slices as f64;
+                positions.push(DVec3::new(
+                    -theta.sin() * rho.sin(),
+                    theta.cos() * rho.sin(),
+                    rho.cos(),
+                ));
+            }
+        }
+        let row = slices + 1;
+        let mut triangles = Vec::new();
+        for j in 0..stacks {
+            for i in 0..slices {
+                let (a, b) = (j * row + i, (j + 1) * row + i);
+                // Counter-clockwise seen from outside, no slivers at the
+                // poles; both triangles of a quad end on the same vertex,
+                // so flat shading (the last vertex provokes) colours the
+                // quad as one, as gluSphere's quad strips do.
+                if j + 1 < stacks {
+                    triangles.push([a, b, b + 1]);
+                }
+                if j > 0 {
+                    triangles.push([a + 1, a, b + 1]);
+                }
+            }
+        }
+        let normals = positions.clone();
+        Mesh::new(&positions, &normals, triangles, material, to_eye)
+    }
+
+    /// The winding (geometric) normal of triangle `i`, unnormalised.
+    pub fn face_normal(&self, i: usize) -> DVec3 {
+        let [a, b, c] = self.triangles[i].map(|v| self.positions[v as usize]);
+        (b - a).cross(c - a)
+    }
+
+    /// Nearest hit with t in (t_min, t_max).
+    pub fn intersect(
+        &self,
+        mesh_id: usize,
+        o: DVec3,
+        d: DVec3,
+        t_min: f64,
+        t_max: f64,
+    ) -> Option<Hit> {
+        let inv = d.recip();
+        let mut best: Option<(f64, usize, f64, f64)> = None;
+        let mut t_far = t_max;
+        let mut stack = [0u32; 64];
+        let mut top = 1;
+        stack[0] = 0;
+        while top > 0 {
+            top -= 1;
+            let node = &self.bvh.nodes[stack[top] as usize];
+            if !node.slab(o, inv, t_min, t_far) {
+                continue;
+            }
+            if node.count > 0 {
+                for &ti in &self.bvh.order[node.start as usize..(node.start + node.count) as usize]
+                {
+                    let [a, b, c] = self.triangles[ti as usize].map(|v| self.positions[v as usize]);
+                    if let Some((t, u, v)) = moller_trumbore(o, d, a, b, c)
+                        && t > t_min
+                        && t < t_far
+                    {
+                        t_far = t;
+                        best = Some((t, ti as usize, u, v));
+                    }
+                }
+            } else if top + 2 <= stack.len() {
+                stack[top] = node.start;
+                stack[top + 1] = node.start + 1;
+                top += 2;
+            }
+        }
+        let (t, ti, u, v) = best?;
+        let [i0, i1, i2] = self.triangles[ti].map(|v| v as usize);
+        let n = (self.normals[i0] * (1.0 - u - v) + self.normals[i1] * u + self.normals[i2] * v)
+            .normalize_or_zero();
+        Some(Hit {
+            t,
+            point: o + d * t,
+            normal: n,
+            front: self.face_normal(ti).dot(d) < 0.0,
+            material: self.material,
+            triangle: Some((mesh_id, ti, u, v)),
+        })
+    }
+}
+
+/// Ray–triangle (Möller–Trumbore): (t, u, v) with the hit at
+/// (1 − u − v) a + u b + v c.
+fn moller_trumbore(o: DVec3, d: DVec3, a: DVec3, b: DVec3, c: DVec3) -> Option<(f64, f64, f64)> {
+    let (e1, e2) = (b - a, c - a);
+    let p = d.cross(e2);
+    let det = e1.dot(p);
+    if det.abs() < 1e-300 {
+        return None;
+    }
+    let inv = 1.0 / det;
+    let s = o - a;
+    // A hair of slack on the edges, so rays don't slip between triangles
+    // that share one (rounding puts the point just outside both).
+    const SLACK: f64 = 1e-9;
+    let u = s.dot(p) * inv;
+    if !(-SLACK..=1.0 + SLACK).contains(&u) {
+        return None;
+    }
+    let q = s.cross(e1);
+    let v = d.dot(q) * inv;
+    if v < -SLACK || u + v > 1.0 + SLACK {
+        return None;
+    }
+    Some((e2.dot(q) * inv, u, v))
+}
+
+impl Sphere {
+    /// The unit sphere under `to_eye` (centre, radius and transform folded in).
+    pub fn new(material: usize, to_eye: &DMat4) -> Sphere {
+        Sphere {
+            to_object: to_eye.inverse(),
+            to_eye: *to_eye,
+            normal_to_eye: normal_matrix(to_eye),
+            material,
+        }
+    }
+
+    /// Nearest hit with t in (t_min, t_max), in the object's space (exact
+    /// under any affine transform).
+    pub fn intersect(&self, o: DVec3, d: DVec3, t_min: f64, t_max: f64) -> Option<Hit> {
+        let oo = self.to_object.transform_point3(o);
+        let od = self.to_object.transform_vector3(d);
+        let a = od.length_squared();
+        let b = oo.dot(od);
+        let c = oo.length_squared() - 1.0;
+        let disc = b * b - a * c;
+        if disc < 0.0 || a == 0.0 {
+            return None;
+        }
+        let sq = disc.sqrt();
+        // Stable roots.
+        let q = -(b + b.signum() * sq);
+        let (mut t0, mut t1) = (q / a, if q != 0.0 { c / q } else { -b / a });
+        if t0 > t1 {
+            std::mem::swap(&mut t0, &mut t1);
+        }
+        let t = if t0 > t_min && t0 < t_max {
+            t0
+        } else if t1 > t_min && t1 < t_max {
+            t1
+        } else {
+            return None;
+        };
+        let p_obj = oo + od * t;
+        let n = (self.normal_to_eye * p_obj).normalize_or_zero();
+        Some(Hit {
+            t,
+            point: self.to_eye.transform_point3(p_obj),
+            normal: n,
+            front: n.dot(d) < 0.0,
+            material: self.material,
+            triangle: None,
+        })
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Node {
+    lo: DVec3,
+    hi: DVec3,
+    /// Leaf: first index into `order` and count > 0; inner: children at
+    /// `start`, `start + 1`, count 0.
+    start: u32,
+    count: u32,
+}
+
+impl Node {
+    #[inline]
+    fn slab(&self, o: DVec3, inv: DVec3, t_min: f64, t_max: f64) -> bool {
+        let t0 = (self.lo - o) * inv;
+        let t1 = (self.hi - o) * inv;
+        let near = t0.min(t1).max_element().max(t_min);
+        let far = t0.max(t1).min_element().min(t_max);
+        near <= far
+    }
+}
+
+/// A bounding-volume hierarchy over a mesh's triangles: median split on
+/// the widest axis of the centroids, leaves of ≤ 4 triangles.
+#[derive(Debug, Clone, Default)]
+struct Bvh {
+    nodes: Vec<Node>,
+    order: Vec<u32>,
+}
+
+impl Bvh {
+    fn build(positions: &[DVec3], triangles: &[[u32; 3]]) -> Bvh {
+        let mut order: Vec<u32> = (0..triangles.len() as u32).collect();
+        let bounds = |t: &[u32; 3]| {
+            let p = t.map(|v| positions[v as usize]);
+            (p[0].min(p[1]).min(p[2]), p[0].max(p[1]).max(p[2]))
+        };
+        let centroid = |t: &[u32; 3]| {
+            let (lo, hi) = bounds(t);
+            (lo + hi) * 0.5
+        };
+        let mut nodes = vec![Node {
+            lo: DVec3::ZERO,
+            hi: DVec3::ZERO,
+            start: 0,
+            count: triangles.len() as u32,
+        }];
+        // (node index, range in `order`)
+        let mut work = vec![(0usize, 0usize, triangles.len())];
+        while let Some((ni, start, end)) = work.pop() {
+            let (mut lo, mut hi) = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
+            let (mut clo, mut chi) = (lo, hi);
+            for &ti in &order[start..end] {
+                let (a, b) = bounds(&triangles[ti as usize]);
+                lo = lo.min(a);
+                hi = hi.max(b);
+                let c = centroid(&triangles[ti as usize]);
+                clo = clo.min(c);
+                chi = chi.max(c);
+            }
+            nodes[ni].lo = lo;
+            nodes[ni].hi = hi;
+            // Depth stays ≤ 64 (the traversal stack): log2 of any mesh
+            // this renderer takes is far below that.
+            if end - start <= 4 {
+                nodes[ni].start = start as u32;
+                nodes[ni].count = (end - start) as u32;
+                continue;
+            }
+            let ext = chi - clo;
+            let axis = if ext.x >= ext.y && ext.x >= ext.z {
+                0
+            } else if ext.y >= ext.z {
+                1
+            } else {
+                2
+            };
+            let mid = (start + end) / 2;
+            order[start..end].select_nth_unstable_by(mid - start, |&a, &b| {
+                centroid(&triangles[a as usize])[axis]
+                    .total_cmp(&centroid(&triangles[b as usize])[axis])
+            });
+            let left = nodes.len();
+            let empty = Node {
+                lo: DVec3::ZERO,
+                hi: DVec3::ZERO,
+                start: 0,
+                count: 0,
+            };
+            nodes.push(empty);
+            nodes.push(empty);
+            nodes[ni].start = left as u32;
+            nodes[ni].count = 0;
+            work.push((left, start, mid));
+            work.push((left + 1, mid, end));
+        }
+        if triangles.is_empty() {
+            nodes[0].lo = DVec3::splat(f64::INFINITY);
+            nodes[0].hi = DVec3::splat(f64::NEG_INFINITY);
+        }
+        Bvh { nodes, order }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exact_and_tessellated_spheres_agree_at_the_centre() {
+        let to_eye = DMat4::from_translation(DVec3::new(0.0, 0.0, -5.0));
+        let s = Sphere::new(0, &to_eye);
+        let m = Mesh::sphere(64, 32, 0, &to_eye);
+        let (o, d) = (DVec3::ZERO, DVec3::new(0.0, 0.0, -1.0));
+        let a = s.intersect(o, d, 0.0, f64::INFINITY).unwrap();
+        let b = m.intersect(0, o, d, 0.0, f64::INFINITY).unwrap();
+        assert!((a.t - 4.0).abs() < 1e-12 && (b.t - 4.0).abs() < 1e-2);
+        assert!(a.front && b.front);
+        assert!((a.normal - DVec3::Z).length() < 1e-12);
+        // From inside: the back face.
+        let c = s
+            .intersect(DVec3::new(0.0, 0.0, -5.0), d, 0.0, f64::INFINITY)
+            .unwrap();
+        assert!(!c.front);
+    }
+
+    #[test]
+    fn sphere_faces_wind_outwards() {
+        let m = Mesh::sphere(12, 6, 0, &DMat4::IDENTITY);
+        for i in 0..m.triangles.len() {
+            let [a, b, c] = m.triangles[i].map(|v| m.positions[v as usize]);
+            let n = m.face_normal(i);
+            assert!(n.length() > 1e-9, "degenerate triangle {i}");
+            assert!(n.dot((a + b + c) / 3.0) > 0.0, "triangle {i}");
+        }
+    }
+
+    #[test]
+    fn cube_faces_wind_outwards() {
+        let m = Mesh::cube(0, &DMat4::IDENTITY);
+        for i in 0..m.triangles.len() {
+            let [a, b, c] = m.triangles[i].map(|v| m.positions[v as usize]);
+            let centre = (a + b + c) / 3.0;
+            assert!(m.face_normal(i).dot(centre) > 0.0, "triangle {i}");
+        }
+        let hit = m
+            .intersect(
+                0,
+                DVec3::new(0.3, 0.2, 5.0),
+                DVec3::new(0.0, 0.0, -1.0),
+                0.0,
+                f64::INFINITY,
+            )
+            .unwrap();
+        assert!((hit.t - 4.0).abs() < 1e-12 && hit.front);
+    }
+}

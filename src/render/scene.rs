@@ -1,0 +1,701 @@
+//! The scene file: JSON (serde), OpenGL's names and defaults.
+//!
+//! Parsing reports the JSON path of a bad or unknown key
+//! (`lights[2].spot_kutoff: unknown field …`, via serde_path_to_error);
+//! [`Scene::validate`] then checks values with their paths
+//! (`lights[2].spot_cutoff: 120 is outside [0, 90] ∪ {180}`).  The README
+//! documents the format with examples.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use glam::{DMat4, DVec3};
+use serde::Deserialize;
+use serde::de::{self, Deserializer};
+use serde_json::Value;
+
+use super::lighting::{MAX_LIGHTS, Material};
+
+/// A scene error: the JSON path of the offending key and what is wrong.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{path}: {message}")]
+pub struct SceneError {
+    pub path: String,
+    pub message: String,
+}
+
+fn err(path: impl Into<String>, message: impl Into<String>) -> SceneError {
+    SceneError {
+        path: path.into(),
+        message: message.into(),
+    }
+}
+
+/// Largest image side, pixels; and the largest pixel count (the frame
+/// buffers take ~40 bytes a pixel: 16384² ≈ 10 GiB is the cap's order).
+pub const MAX_IMAGE_SIDE: u32 = 16384;
+pub const MAX_PIXELS: u64 = 16384 * 16384;
+
+/// Most wavelengths a spectral render takes.
+pub const MAX_WAVELENGTHS: usize = 471;
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scene {
+    pub image: ImageSize,
+    pub camera: Camera,
+    #[serde(default)]
+    pub background: Option<ColourSpec>,
+    #[serde(default)]
+    pub light_model: LightModelSpec,
+    #[serde(default)]
+    pub lights: Vec<LightSpec>,
+    #[serde(default)]
+    pub materials: BTreeMap<String, MaterialSpec>,
+    #[serde(default)]
+    pub objects: Vec<ObjectSpec>,
+    #[serde(default)]
+    pub render: RenderSpec,
+    /// Directory for relative paths (the scene file's); not in the JSON.
+    #[serde(skip)]
+    pub base_dir: PathBuf,
+}
+
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ImageSize {
+    pub width: u32,
+    pub height: u32,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Camera {
+    pub eye: [f64; 3],
+    pub center: [f64; 3],
+    #[serde(default = "default_up")]
+    pub up: [f64; 3],
+    #[serde(default)]
+    pub perspective: Option<Perspective>,
+    /// [left, right, bottom, top, near, far] (glOrtho).
+    #[serde(default)]
+    pub ortho: Option<[f64; 6]>,
+}
+
+fn default_up() -> [f64; 3] {
+    [0.0, 1.0, 0.0]
+}
+
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Perspective {
+    /// Vertical field of view, degrees (gluPerspective).
+    pub fovy: f64,
+    pub near: f64,
+    pub far: f64,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LightModelSpec {
+    #[serde(default = "scene_ambient")]
+    pub ambient: ColourSpec,
+    #[serde(default)]
+    pub local_viewer: bool,
+    #[serde(default)]
+    pub two_sided: bool,
+}
+
+fn scene_ambient() -> ColourSpec {
+    ColourSpec::Rgb([0.2; 3])
+}
+
+impl Default for LightModelSpec {
+    fn default() -> Self {
+        LightModelSpec {
+            ambient: scene_ambient(),
+            local_viewer: false,
+            two_sided: false,
+        }
+    }
+}
+
+/// Eye (moves with the camera) or world (fixed in the scene).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Space {
+    #[default]
+    Eye,
+    World,
+}
+
+/// A light; every field optional with GL_LIGHTi's default (LIGHT0 diffuse
+/// and specular white, the others black).
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LightSpec {
+    #[serde(default)]
+    pub space: Space,
+    pub position: Option<[f64; 4]>,
+    pub ambient: Option<ColourSpec>,
+    pub diffuse: Option<ColourSpec>,
+    pub specular: Option<ColourSpec>,
+    pub spot_direction: Option<[f64; 3]>,
+    pub spot_exponent: Option<f64>,
+    pub spot_cutoff: Option<f64>,
+    pub constant_attenuation: Option<f64>,
+    pub linear_attenuation: Option<f64>,
+    pub quadratic_attenuation: Option<f64>,
+}
+
+/// A material; fields optional with OpenGL's defaults.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MaterialSpec {
+    pub ambient: Option<ColourSpec>,
+    pub diffuse: Option<ColourSpec>,
+    pub specular: Option<ColourSpec>,
+    pub emission: Option<ColourSpec>,
+    pub shininess: Option<f64>,
+    /// The back face's material under two-sided lighting (default: the
+    /// front's).
+    pub back: Option<Box<MaterialSpec>>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Shape {
+    Sphere,
+    Quad,
+    Box,
+    Mesh,
+}
+
+/// translate · rotate · scale, applied to the shape's own coordinates.
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Transform {
+    pub translate: Option<[f64; 3]>,
+    /// [angle in degrees, axis x, y, z] (glRotate).
+    pub rotate: Option<[f64; 4]>,
+    pub scale: Option<[f64; 3]>,
+}
+
+impl Transform {
+    pub fn matrix(&self) -> DMat4 {
+        let t = self.translate.map_or(DMat4::IDENTITY, |t| {
+            DMat4::from_translation(DVec3::from_array(t))
+        });
+        let r = self.rotate.map_or(DMat4::IDENTITY, |[a, x, y, z]| {
+            DMat4::from_axis_angle(DVec3::new(x, y, z).normalize(), a.to_radians())
+        });
+        let s = self
+            .scale
+            .map_or(DMat4::IDENTITY, |s| DMat4::from_scale(DVec3::from_array(s)));
+        t * r * s
+    }
+}
+
+/// An object: a unit shape placed by `transform`.
+///
+/// * `sphere`: `center` (default origin), `radius` (1), tessellated with
+///   `slices` × `stacks` (32 × 16) like gluSphere where shading needs
+///   vertices; exact under phong.
+/// * `quad`: the square [−1, 1]² in z = 0, normal +z.
+/// * `box`: the cube [−1, 1]³.
+/// * `mesh`: an OBJ `file` (relative to the scene file), its normals or
+///   smooth ones computed.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObjectSpec {
+    pub shape: Shape,
+    pub material: String,
+    #[serde(default)]
+    pub transform: Transform,
+    pub center: Option<[f64; 3]>,
+    pub radius: Option<f64>,
+    pub slices: Option<u32>,
+    pub stacks: Option<u32>,
+    pub file: Option<String>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Mode {
+    #[default]
+    Rgb,
+    Spectral,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Shading {
+    Wireframe,
+    Flat,
+    Gouraud,
+    #[default]
+    Phong,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Upsampling {
+    #[default]
+    Jakob2019,
+    Mallett2019,
+    Smits1999,
+}
+
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RenderSpec {
+    #[serde(default)]
+    pub mode: Mode,
+    #[serde(default)]
+    pub shading: Shading,
+    #[serde(default)]
+    pub shadows: bool,
+    /// Wavelengths of a spectral render: bins over 380–780 nm, sampled at
+    /// their centres.
+    #[serde(default = "default_wavelengths")]
+    pub wavelengths: usize,
+    #[serde(default)]
+    pub upsampling: Upsampling,
+}
+
+fn default_wavelengths() -> usize {
+    32
+}
+
+impl Default for RenderSpec {
+    fn default() -> Self {
+        RenderSpec {
+            mode: Mode::Rgb,
+            shading: Shading::Phong,
+            shadows: false,
+            wavelengths: default_wavelengths(),
+            upsampling: Upsampling::Jakob2019,
+        }
+    }
+}
+
+/// A colour as the scene gives it.
+///
+/// * `[r, g, b]`: linear sRGB; upsampled in spectral mode (a reflectance for
+///   materials, an emission = RGB reflectance × D65 for lights).
+/// * `{"illuminant": "D65", "scale": s}`, `{"blackbody": 3200, "scale": s}`:
+///   an emission normalised to luminance Y = s (default 1; Y = 1 is the
+///   white of RGB (1, 1, 1)).
+/// * `{"csv": path, "column": name, "scale": s}`,
+///   `{"wavelengths": [...], "values": [...], "scale": s}`: the spectrum as
+///   given, times s.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ColourSpec {
+    Rgb([f64; 3]),
+    Illuminant {
+        name: String,
+        scale: f64,
+    },
+    Blackbody {
+        kelvin: f64,
+        scale: f64,
+    },
+    Csv {
+        path: String,
+        column: Option<String>,
+        scale: f64,
+    },
+    Sampled {
+        wavelengths: Vec<f64>,
+        values: Vec<f64>,
+        scale: f64,
+    },
+}
+
+const COLOUR_FORMS: &str = "[r, g, b], {\"illuminant\": NAME, \"scale\": s}, \
+     {\"blackbody\": KELVIN, \"scale\": s}, {\"csv\": PATH, \"column\": NAME}, \
+     or {\"wavelengths\": [...], \"values\": [...]}";
+
+impl<'de> Deserialize<'de> for ColourSpec {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let v = Value::deserialize(d)?;
+        ColourSpec::from_value(&v).map_err(de::Error::custom)
+    }
+}
+
+impl ColourSpec {
+    fn from_value(v: &Value) -> Result<Self, String> {
+        let bad = || format!("expected a colour: {COLOUR_FORMS}; got {v}");
+        let num = |v: &Value| v.as_f64().ok_or_else(bad);
+        if let Some(a) = v.as_array() {
+            if a.len() != 3 {
+                return Err(bad());
+            }
+            return Ok(ColourSpec::Rgb([num(&a[0])?, num(&a[1])?, num(&a[2])?]));
+        }
+        let obj = v.as_object().ok_or_else(bad)?;
+        let scale = match obj.get("scale") {
+            Some(s) => num(s)?,
+            None => 1.0,
+        };
+        let allowed: &[&str] = if obj.contains_key("illuminant") {
+            &["illuminant", "scale"]
+        } else if obj.contains_key("blackbody") {
+            &["blackbody", "scale"]
+        } else if obj.contains_key("csv") {
+            &["csv", "column", "scale"]
+        } else if obj.contains_key("wavelengths") {
+            &["wavelengths", "values", "scale"]
+        } else {
+            return Err(bad());
+        };
+        if let Some(k) = obj.keys().find(|k| !allowed.contains(&k.as_str())) {
+            return Err(format!(
+                "unknown field `{k}` in a colour; expected one of {allowed:?}"
+            ));
+        }
+        let text = |k: &str| {
+            obj.get(k)
+                .and_then(Value::as_str)
+                .map(str::to_owned)
+                .ok_or_else(|| format!("`{k}` must be a string"))
+        };
+        let list = |k: &str| -> Result<Vec<f64>, String> {
+            obj.get(k)
+                .and_then(Value::as_array)
+                .ok_or_else(|| format!("`{k}` must be an array of numbers"))?
+                .iter()
+                .map(|x| {
+                    x.as_f64()
+                        .ok_or_else(|| format!("`{k}`: {x} is not a number"))
+                })
+                .collect()
+        };
+        Ok(match allowed[0] {
+            "illuminant" => ColourSpec::Illuminant {
+                name: text("illuminant")?,
+                scale,
+            },
+            "blackbody" => ColourSpec::Blackbody {
+                kelvin: num(&obj["blackbody"])?,
+                scale,
+            },
+            "csv" => ColourSpec::Csv {
+                path: text("csv")?,
+                column: obj.get("column").map(|_| text("column")).transpose()?,
+                scale,
+            },
+            _ => ColourSpec::Sampled {
+                wavelengths: list("wavelengths")?,
+                values: list("values")?,
+                scale,
+            },
+        })
+    }
+
+    fn validate(&self, path: &str) -> Result<(), SceneError> {
+        let finite = |v: f64, what: &str| {
+            if v.is_finite() {
+                Ok(())
+            } else {
+                Err(err(
+                    format!("{path}{what}"),
+                    format!("{v} is not a finite number"),
+                ))
+            }
+        };
+        match self {
+            ColourSpec::Rgb(c) => {
+                for (i, v) in c.iter().enumerate() {
+                    finite(*v, &format!("[{i}]"))?;
+                }
+            }
+            ColourSpec::Illuminant { scale, .. } | ColourSpec::Csv { scale, .. } => {
+                finite(*scale, ".scale")?;
+            }
+            ColourSpec::Blackbody { kelvin, scale } => {
+                finite(*scale, ".scale")?;
+                if !(kelvin.is_finite() && *kelvin > 0.0) {
+                    return Err(err(
+                        format!("{path}.blackbody"),
+                        format!("{kelvin} K: a temperature must be finite and > 0"),
+                    ));
+                }
+            }
+            ColourSpec::Sampled {
+                wavelengths,
+                values,
+                scale,
+            } => {
+                finite(*scale, ".scale")?;
+                if wavelengths.len() != values.len() || wavelengths.len() < 2 {
+                    return Err(err(
+                        path,
+                        format!(
+                            "{} wavelengths and {} values: they must pair up, at least 2",
+                            wavelengths.len(),
+                            values.len()
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+fn range(path: String, v: f64, ok: bool, expected: &str) -> Result<(), SceneError> {
+    if ok && v.is_finite() {
+        Ok(())
+    } else {
+        Err(err(path, format!("{v} is outside {expected}")))
+    }
+}
+
+impl Scene {
+    /// Parse JSON text; relative paths resolve against `base_dir`.
+    pub fn from_json(text: &str, base_dir: &Path) -> Result<Scene, SceneError> {
+        let de = &mut serde_json::Deserializer::from_str(text);
+        let mut scene: Scene = serde_path_to_error::deserialize(de).map_err(|e| {
+            let path = e.path().to_string();
+            let inner = e.into_inner();
+            let message = if inner.line() > 0 {
+                format!("{inner}")
+            } else {
+                inner.to_string()
+            };
+            err(if path == "." { "scene".into() } else { path }, message)
+        })?;
+        scene.base_dir = base_dir.to_path_buf();
+        scene.validate()?;
+        Ok(scene)
+    }
+
+    /// Read and parse a scene file.
+    pub fn from_file(path: &Path) -> Result<Scene, SceneError> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| err(path.display().to_string(), e.to_string()))?;
+        let base = path.parent().unwrap_or(Path::new("."));
+        Scene::from_json(&text, base)
+    }
+
+    /// Value checks, each error with its JSON path.
+    pub fn validate(&self) -> Result<(), SceneError> {
+        let ImageSize { width, height } = self.image;
+        for (v, k) in [(width, "width"), (height, "height")] {
+            if v == 0 || v > MAX_IMAGE_SIDE {
+                return Err(err(
+                    format!("image.{k}"),
+                    format!("{v} is outside [1, {MAX_IMAGE_SIDE}] pixels"),
+                ));
+            }
+        }
+        if width as u64 * height as u64 > MAX_PIXELS {
+            return Err(err("image", "more than 16384 × 16384 pixels"));
+        }
+        self.validate_camera()?;
+        if let Some(b) = &self.background {
+            b.validate("background")?;
+        }
+        self.light_model.ambient.validate("light_model.ambient")?;
+        if self.lights.len() > MAX_LIGHTS {
+            return Err(err(
+                "lights",
+                format!(
+                    "{} lights: fixed-function GL has at most {MAX_LIGHTS}",
+                    self.lights.len()
+                ),
+            ));
+        }
+        for (i, l) in self.lights.iter().enumerate() {
+            let p = |k: &str| format!("lights[{i}].{k}");
+            if let Some(e) = l.spot_exponent {
+                range(
+                    p("spot_exponent"),
+                    e,
+                    (0.0..=128.0).contains(&e),
+                    "[0, 128]",
+                )?;
+            }
+            if let Some(c) = l.spot_cutoff {
+                let ok = (0.0..=90.0).contains(&c) || c == 180.0;
+                range(p("spot_cutoff"), c, ok, "[0, 90] ∪ {180}")?;
+            }
+            for (k, v) in [
+                ("constant_attenuation", l.constant_attenuation),
+                ("linear_attenuation", l.linear_attenuation),
+                ("quadratic_attenuation", l.quadratic_attenuation),
+            ] {
+                if let Some(v) = v {
+                    range(p(k), v, v >= 0.0, "[0, ∞)")?;
+                }
+            }
+            if let Some(pos) = l.position {
+                for (j, v) in pos.iter().enumerate() {
+                    range(p(&format!("position[{j}]")), *v, true, "finite numbers")?;
+                }
+            }
+            if let Some(d) = l.spot_direction {
+                for (j, v) in d.iter().enumerate() {
+                    range(
+                        p(&format!("spot_direction[{j}]")),
+                        *v,
+                        true,
+                        "finite numbers",
+                    )?;
+                }
+            }
+            for (k, c) in [
+                ("ambient", &l.ambient),
+                ("diffuse", &l.diffuse),
+                ("specular", &l.specular),
+            ] {
+                if let Some(c) = c {
+                    c.validate(&p(k))?;
+                }
+            }
+        }
+        for (name, m) in &self.materials {
+            validate_material(m, &format!("materials.{name}"))?;
+            if let Some(b) = &m.back {
+                validate_material(b, &format!("materials.{name}.back"))?;
+            }
+        }
+        for (i, o) in self.objects.iter().enumerate() {
+            let p = |k: &str| format!("objects[{i}].{k}");
+            if !self.materials.contains_key(&o.material) {
+                let known: Vec<_> = self.materials.keys().cloned().collect();
+                return Err(err(
+                    p("material"),
+                    format!("'{}' is not in materials (known: {known:?})", o.material),
+                ));
+            }
+            if let Some(r) = o.radius {
+                range(p("radius"), r, r > 0.0, "(0, ∞)")?;
+            }
+            for (k, v) in [("slices", o.slices), ("stacks", o.stacks)] {
+                if let Some(v) = v {
+                    range(p(k), v as f64, (3..=4096).contains(&v), "[3, 4096]")?;
+                }
+            }
+            if o.shape == Shape::Mesh && o.file.is_none() {
+                return Err(err(p("file"), "a mesh needs an OBJ `file`"));
+            }
+            if o.shape != Shape::Mesh && o.file.is_some() {
+                return Err(err(p("file"), "only a mesh takes a `file`"));
+            }
+            if o.shape != Shape::Sphere
+                && (o.center.is_some() || o.radius.is_some() || o.slices.is_some())
+            {
+                return Err(err(
+                    p("shape"),
+                    "center / radius / slices / stacks are for spheres; place other shapes by `transform`",
+                ));
+            }
+            let m = o.transform.matrix();
+            if !(m.is_finite() && m.determinant().abs() > 1e-300) {
+                return Err(err(p("transform"), "must be finite and invertible"));
+            }
+        }
+        let w = self.render.wavelengths;
+        if self.render.mode == Mode::Spectral && !(1..=MAX_WAVELENGTHS).contains(&w) {
+            return Err(err(
+                "render.wavelengths",
+                format!("{w} is outside [1, {MAX_WAVELENGTHS}]"),
+            ));
+        }
+        Ok(())
+    }
+
+    fn validate_camera(&self) -> Result<(), SceneError> {
+        let c = &self.camera;
+        for (k, v) in [("eye", c.eye), ("center", c.center), ("up", c.up)] {
+            if !v.iter().all(|x| x.is_finite()) {
+                return Err(err(format!("camera.{k}"), "must be finite numbers"));
+            }
+        }
+        let (eye, center, up) = (
+            DVec3::from_array(c.eye),
+            DVec3::from_array(c.center),
+            DVec3::from_array(c.up),
+        );
+        if (center - eye).length() == 0.0 || (center - eye).cross(up).length() == 0.0 {
+            return Err(err(
+                "camera",
+                "eye, center and up must give a view direction not parallel to up",
+            ));
+        }
+        match (&c.perspective, &c.ortho) {
+            (Some(p), None) => {
+                range(
+                    "camera.perspective.fovy".into(),
+                    p.fovy,
+                    p.fovy > 0.0 && p.fovy < 180.0,
+                    "(0, 180) degrees",
+                )?;
+                range(
+                    "camera.perspective.near".into(),
+                    p.near,
+                    p.near > 0.0,
+                    "(0, ∞)",
+                )?;
+                range(
+                    "camera.perspective.far".into(),
+                    p.far,
+                    p.far > p.near,
+                    "(near, ∞)",
+                )?;
+            }
+            (None, Some([l, r, b, t, n, f])) => {
+                if !(l != r && b != t && n != f && [l, r, b, t, n, f].iter().all(|v| v.is_finite()))
+                {
+                    return Err(err(
+                        "camera.ortho",
+                        "[left, right, bottom, top, near, far] must be finite with left ≠ right, bottom ≠ top, near ≠ far",
+                    ));
+                }
+            }
+            _ => {
+                return Err(err(
+                    "camera",
+                    "give exactly one of `perspective` {fovy, near, far} and `ortho` [l, r, b, t, n, f]",
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+fn validate_material(m: &MaterialSpec, path: &str) -> Result<(), SceneError> {
+    if let Some(s) = m.shininess {
+        range(
+            format!("{path}.shininess"),
+            s,
+            (0.0..=128.0).contains(&s),
+            "[0, 128]",
+        )?;
+    }
+    for (k, c) in [
+        ("ambient", &m.ambient),
+        ("diffuse", &m.diffuse),
+        ("specular", &m.specular),
+        ("emission", &m.emission),
+    ] {
+        if let Some(c) = c {
+            c.validate(&format!("{path}.{k}"))?;
+        }
+    }
+    Ok(())
+}
+
+/// OpenGL's default material colours as scene colours (for resolving
+/// omitted fields).
+pub fn default_material_colour(field: &str) -> ColourSpec {
+    let m: Material<[f64; 3]> = Material::default();
+    ColourSpec::Rgb(match field {
+        "ambient" => m.ambient,
+        "diffuse" => m.diffuse,
+        "specular" => m.specular,
+        _ => m.emission,
+    })
+}

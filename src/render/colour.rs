@@ -22,7 +22,7 @@ use crate::data;
 use crate::models::rgb::{RgbColourspace, colourspace};
 use crate::recovery::jakob2019::Jakob2019;
 use crate::recovery::{Method, upsample};
-use crate::spectra::{SampledSpectrum, SpectralShape, read_csv};
+use crate::spectra::{Extrapolation, Interpolation, SampledSpectrum, SpectralShape, read_csv};
 
 /// Whether a colour is emitted (lights, emission, scene ambient,
 /// background) or reflected (material ambient/diffuse/specular).
@@ -193,8 +193,13 @@ impl SpectralContext {
         Ok(values.iter().map(|v| v * scale / y).collect())
     }
 
+    /// A given spectrum on the render's wavelengths: linear interpolation
+    /// (no overshoot on spiky data; any number of samples ≥ 2), constant
+    /// extrapolation.
     fn given(&self, s: &SampledSpectrum, scale: f64) -> Result<Vec<f64>, String> {
-        let a = s.align(self.shape).map_err(|e| to_err("spectrum", e))?;
+        let a = s
+            .align_with(self.shape, Interpolation::Linear, Extrapolation::Constant)
+            .map_err(|e| to_err("spectrum", e))?;
         Ok(a.values().iter().map(|v| v * scale).collect())
     }
 }

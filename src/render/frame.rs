@@ -381,15 +381,14 @@ fn lightings<C: Channels>(
     resolve: &mut dyn FnMut(&ColourSpec, Role, &str) -> Result<C, String>,
 ) -> Result<(Vec<Lighting<C>>, Vec<String>), String> {
     let black = resolve(&ColourSpec::Rgb([0.0; 3]), Role::Emission, "black")?;
-    let lights =
-        scene
-            .lights
-            .iter()
-            .enumerate()
-            .map(|(i, l)| {
-                let p = |k: &str| format!("lights[{i}].{k}");
-                let on = if i == 0 { 1.0 } else { 0.0 };
-                let colour = |c: &Option<ColourSpec>,
+    let lights = scene
+        .lights
+        .iter()
+        .enumerate()
+        .map(|(i, l)| {
+            let p = |k: &str| format!("lights[{i}].{k}");
+            let on = if i == 0 { 1.0 } else { 0.0 };
+            let colour = |c: &Option<ColourSpec>,
                               default: f64,
                               k: &str,
                               resolve: &mut dyn FnMut(
@@ -403,29 +402,29 @@ fn lightings<C: Channels>(
                         &p(k),
                     )
                 };
-                let gl = Light::<[f64; 3]>::gl_default(i);
-                Ok(Light {
-                    ambient: colour(&l.ambient, 0.0, "ambient", resolve)?,
-                    diffuse: colour(&l.diffuse, on, "diffuse", resolve)?,
-                    specular: colour(&l.specular, on, "specular", resolve)?,
-                    position: l.position.map_or(gl.position, DVec4::from_array),
-                    spot_direction: l
-                        .spot_direction
-                        .map_or(gl.spot_direction, DVec3::from_array),
-                    spot_exponent: l.spot_exponent.unwrap_or(gl.spot_exponent),
-                    spot_cutoff: l.spot_cutoff.unwrap_or(gl.spot_cutoff),
-                    attenuation: [
-                        l.constant_attenuation.unwrap_or(1.0),
-                        l.linear_attenuation.unwrap_or(0.0),
-                        l.quadratic_attenuation.unwrap_or(0.0),
-                    ],
-                    space: match l.space {
-                        Space::Eye => LightSpace::Eye,
-                        Space::World => LightSpace::World,
-                    },
-                })
+            let gl = Light::<[f64; 3]>::gl_default(i);
+            Ok(Light {
+                ambient: colour(&l.ambient, 0.0, "ambient", resolve)?,
+                diffuse: colour(&l.diffuse, on, "diffuse", resolve)?,
+                specular: colour(&l.specular, on, "specular", resolve)?,
+                position: l.position.map_or(gl.position, DVec4::from_array),
+                spot_direction: l
+                    .spot_direction
+                    .map_or(gl.spot_direction, DVec3::from_array),
+                spot_exponent: l.spot_exponent.unwrap_or(gl.spot_exponent),
+                spot_cutoff: l.spot_cutoff.unwrap_or(gl.spot_cutoff),
+                attenuation: [
+                    l.constant_attenuation.unwrap_or(1.0),
+                    l.linear_attenuation.unwrap_or(0.0),
+                    l.quadratic_attenuation.unwrap_or(0.0),
+                ],
+                space: match l.space {
+                    Space::Eye => LightSpace::Eye,
+                    Space::World => LightSpace::World,
+                },
             })
-            .collect::<Result<Vec<_>, String>>()?;
+        })
+        .collect::<Result<Vec<_>, String>>()?;
     let model = LightModel {
         ambient: resolve(
             &scene.light_model.ambient,

@@ -455,15 +455,17 @@ fn range(path: String, v: f64, ok: bool, expected: &str) -> Result<(), SceneErro
 impl Scene {
     /// Parse JSON text; relative paths resolve against `base_dir`.
     pub fn from_json(text: &str, base_dir: &Path) -> Result<Scene, SceneError> {
-        let de = &mut serde_json::Deserializer::from_str(text);
-        let mut scene: Scene = serde_path_to_error::deserialize(de).map_err(|e| {
+        let value: Value =
+            serde_json::from_str(text).map_err(|e| err("scene", format!("not valid JSON: {e}")))?;
+        if !value.is_object() {
+            return Err(err(
+                "scene",
+                "expected a JSON object {\"image\", \"camera\", \"lights\", \"materials\", \"objects\", \"render\"}",
+            ));
+        }
+        let mut scene: Scene = serde_path_to_error::deserialize(value).map_err(|e| {
             let path = e.path().to_string();
-            let inner = e.into_inner();
-            let message = if inner.line() > 0 {
-                format!("{inner}")
-            } else {
-                inner.to_string()
-            };
+            let message = e.into_inner().to_string();
             err(if path == "." { "scene".into() } else { path }, message)
         })?;
         scene.base_dir = base_dir.to_path_buf();

@@ -1,0 +1,436 @@
+//! The renderer end to end: scene errors name their JSON path; rgb mode
+//! writes exactly the lit (clamped) values of the lighting equation;
+//! shading modes mean what OpenGL means; spectral mode integrates what the
+//! colour core integrates; eye vs world lights; the CLI's exit codes.
+//!
+//! Tolerances: rgb mode 1e-6 (the frame stores f32); spectral mode against
+//! its own discrete sum 1e-6, against rgb mode 0.02 (the RGB upsampling's
+//! round trip plus 32-bin sampling; measured below).
+
+use std::path::Path;
+use std::process::Command;
+
+use glam::{DMat4, DVec3};
+use prism::render::frame::{Frame, look_at, render};
+use prism::render::lighting::{Face, Light, LightModel, Lighting, Material, clamp_rgb};
+use prism::render::scene::Scene;
+use serde_json::{Value, json};
+
+fn scene(v: Value) -> Scene {
+    Scene::from_json(&v.to_string(), Path::new(".")).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn scene_err(v: Value) -> String {
+    Scene::from_json(&v.to_string(), Path::new("."))
+        .expect_err("must be rejected")
+        .to_string()
+}
+
+/// A camera at +z looking at a quad of half-size 2 in z = 0 (ortho, one
+/// pixel per 0.1 unit), lit by `lights`.
+fn quad_scene(lights: Value, material: Value, render: Value) -> Value {
+    json!({
+        "image": {"width": 40, "height": 40},
+        "camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "up": [0, 1, 0],
+                   "ortho": [-2, 2, -2, 2, 0.1, 100]},
+        "lights": lights,
+        "materials": {"m": material},
+        "objects": [{"shape": "quad", "material": "m", "transform": {"scale": [2, 2, 1]}}],
+        "render": render
+    })
+}
+
+fn pixel(f: &Frame, i: u32, j: u32) -> [f64; 3] {
+    f.pixels[(j * f.width + i) as usize].map(f64::from)
+}
+
+#[test]
+fn scene_errors_name_the_json_path() {
+    let base = || {
+        quad_scene(
+            json!([{"position": [0, 0, 1, 0]}, {}, {"spot_cutoff": 45}]),
+            json!({"diffuse": [0.5, 0.5, 0.5]}),
+            json!({}),
+        )
+    };
+    let mut v = base();
+    v["lights"][2]["spot_cutoff"] = json!(120);
+    assert_eq!(
+        scene_err(v),
+        "lights[2].spot_cutoff: 120 is outside [0, 90] ∪ {180}"
+    );
+    let mut v = base();
+    v["lights"][1]["spot_kutoff"] = json!(10);
+    let e = scene_err(v);
+    assert!(
+        e.starts_with("lights[1]") && e.contains("spot_kutoff"),
+        "{e}"
+    );
+    let mut v = base();
+    v["materials"]["m"]["shininess"] = json!(200);
+    assert_eq!(
+        scene_err(v),
+        "materials.m.shininess: 200 is outside [0, 128]"
+    );
+    let mut v = base();
+    v["lights"][0]["quadratic_attenuation"] = json!(-1);
+    assert!(scene_err(v).starts_with("lights[0].quadratic_attenuation: -1"));
+    let mut v = base();
+    v["objects"][0]["material"] = json!("nope");
+    assert!(scene_err(v).starts_with("objects[0].material: 'nope'"));
+    let mut v = base();
+    v["materials"]["m"]["diffuse"] = json!({"colour": 3});
+    let e = scene_err(v);
+    assert!(
+        e.starts_with("materials.m.diffuse") && e.contains("expected a colour"),
+        "{e}"
+    );
+    let mut v = base();
+    v["image"]["width"] = json!(20000);
+    assert!(scene_err(v).starts_with("image.width: 20000 is outside [1, 16384]"));
+    let mut v = base();
+    v["lights"] = json!([{}, {}, {}, {}, {}, {}, {}, {}, {}]);
+    assert!(scene_err(v).starts_with("lights: 9 lights"));
+    let mut v = base();
+    v["render"]["mode"] = json!("hdr");
+    assert!(scene_err(v).starts_with("render.mode"));
+    let mut v = base();
+    v["camera"]["perspective"] = json!({"fovy": 40, "near": 0.1, "far": 10});
+    assert!(scene_err(v).starts_with("camera: give exactly one"));
+    let e = scene_err(json!([1, 2]));
+    assert!(e.starts_with("scene: "), "{e}");
+}
+
+/// In rgb mode each pixel is clamp(equation) at the point it sees; here
+/// recomputed with the lighting module at the pixel centre's point.
+#[test]
+fn rgb_mode_writes_the_lit_values() {
+    let lights = json!([
+        {"position": [1, 1, 2, 1], "diffuse": [0.9, 0.7, 0.5], "specular": [1, 1, 1],
+         "linear_attenuation": 0.2},
+        {"position": [-1, 0, 1, 0], "diffuse": [0.1, 0.3, 0.2], "ambient": [0.1, 0.1, 0.1]}
+    ]);
+    let material = json!({"diffuse": [0.8, 0.6, 0.4], "specular": [0.5, 0.5, 0.5],
+                          "shininess": 20, "ambient": [0.3, 0.2, 0.1]});
+    let s = scene(quad_scene(lights, material, json!({"shading": "phong"})));
+    let f = render(&s, &|_| {}).unwrap().frame;
+    // The same lights and material through the library.
+    let mut l0 = Light::with_colours([0.0; 3], [0.9, 0.7, 0.5], [1.0; 3]);
+    l0.position = glam::DVec4::new(1.0, 1.0, 2.0, 1.0);
+    l0.attenuation = [1.0, 0.2, 0.0];
+    let mut l1 = Light::with_colours([0.1; 3], [0.1, 0.3, 0.2], [0.0; 3]);
+    l1.position = glam::DVec4::new(-1.0, 0.0, 1.0, 0.0);
+    let m = Material {
+        ambient: [0.3, 0.2, 0.1],
+        diffuse: [0.8, 0.6, 0.4],
+        specular: [0.5; 3],
+        emission: [0.0; 3],
+        shininess: 20.0,
+    };
+    let lighting = Lighting::new(
+        &[l0, l1],
+        LightModel::default(),
+        m.clone(),
+        m,
+        &DMat4::IDENTITY,
+    )
+    .unwrap();
+    let view = look_at(DVec3::new(0.0, 0.0, 5.0), DVec3::ZERO, DVec3::Y);
+    let mut worst = 0.0f64;
+    for (i, j) in [(0, 0), (20, 20), (5, 31), (39, 12), (27, 3)] {
+        let world = DVec3::new(
+            -2.0 + (i as f64 + 0.5) * 0.1,
+            2.0 - (j as f64 + 0.5) * 0.1,
+            0.0,
+        );
+        let p = view.transform_point3(world);
+        let want = clamp_rgb(lighting.shade(p, DVec3::Z, Face::Front));
+        let got = pixel(&f, i, j);
+        for c in 0..3 {
+            worst = worst.max((got[c] - want[c]).abs());
+        }
+    }
+    assert!(worst < 1e-6, "worst {worst}");
+}
+
+/// A flat quad under a directional light with an infinite viewer lights
+/// every point alike: phong, gouraud and flat give the same colour, and
+/// wireframe draws only the edges in it.
+#[test]
+fn shading_modes_agree_where_lighting_is_uniform() {
+    let lights = json!([{"position": [0.3, 0.4, 1, 0], "diffuse": [0.9, 0.8, 0.7], "specular": [0.4, 0.4, 0.4]}]);
+    let material = json!({"diffuse": [0.7, 0.5, 0.3], "specular": [1, 1, 1], "shininess": 8});
+    let colours: Vec<[f64; 3]> = ["phong", "gouraud", "flat"]
+        .iter()
+        .map(|sh| {
+            let s = scene(quad_scene(
+                lights.clone(),
+                material.clone(),
+                json!({"shading": sh}),
+            ));
+            pixel(&render(&s, &|_| {}).unwrap().frame, 13, 21)
+        })
+        .collect();
+    for c in &colours[1..] {
+        for k in 0..3 {
+            assert!((c[k] - colours[0][k]).abs() < 1e-6, "{colours:?}");
+        }
+    }
+    let s = scene(quad_scene(
+        lights,
+        material,
+        json!({"shading": "wireframe"}),
+    ));
+    let f = render(&s, &|_| {}).unwrap().frame;
+    assert_eq!(pixel(&f, 13, 21), [0.0; 3], "inside a face: background");
+    let edge = pixel(&f, 0, 21); // the quad's left edge, x = −2
+    assert!(
+        (edge[0] - colours[0][0]).abs() < 1e-6,
+        "{edge:?} vs {:?}",
+        colours[0]
+    );
+}
+
+/// Spectral mode: a diffuse quad, light and material given as spectra,
+/// N·L = 1: the pixel is M⁻¹ Σ_k E(λ_k) R(λ_k) w(λ_k) — the discrete sum of
+/// the colour core's weights — and, for RGB colours under a white light,
+/// close to rgb mode's value.
+#[test]
+fn spectral_mode_integrates_per_wavelength() {
+    let lights = json!([{"position": [0, 0, 1, 0], "diffuse": {"illuminant": "A", "scale": 0.8}, "specular": [0, 0, 0]}]);
+    let refl: Vec<f64> = (0..9).map(|i| 0.2 + 0.07 * i as f64).collect();
+    let wl: Vec<f64> = (0..9).map(|i| 380.0 + 50.0 * i as f64).collect();
+    let material = json!({"diffuse": {"wavelengths": wl, "values": refl}, "ambient": [0, 0, 0]});
+    let mut v = quad_scene(
+        lights,
+        material,
+        json!({"mode": "spectral", "wavelengths": 16}),
+    );
+    v["light_model"] = json!({"ambient": [0, 0, 0]});
+    let f = render(&scene(v), &|_| {}).unwrap().frame;
+    let got = pixel(&f, 20, 20);
+    // Independently: the same 16 bins, CIE 1931 CMFs interpolated, A
+    // normalised to Y = 0.8, the reflectance linearly interpolated.
+    let ctx = prism::render::colour::SpectralContext::new(
+        16,
+        prism::render::scene::Upsampling::Jakob2019,
+    )
+    .unwrap();
+    let a = prism::data::illuminant("A")
+        .unwrap()
+        .align(ctx.shape)
+        .unwrap();
+    let ya = ctx.xyz(a.values())[1];
+    let r =
+        prism::spectra::SampledSpectrum::new(wl, (0..9).map(|i| 0.2 + 0.07 * i as f64).collect())
+            .unwrap()
+            .align(ctx.shape)
+            .unwrap();
+    let e: Vec<f64> = a
+        .values()
+        .iter()
+        .zip(r.values())
+        .map(|(a, r)| 0.8 * a / ya * r)
+        .collect();
+    let xyz = ctx.xyz(&e);
+    let want = prism::render::colour::srgb().xyz_to_rgb(xyz);
+    for c in 0..3 {
+        assert!((got[c] - want[c]).abs() < 1e-6, "{got:?} vs {want:?}");
+    }
+    // Under A the grey-ish reflector is warm: red > blue.
+    assert!(got[0] > 1.5 * got[2], "{got:?}");
+
+    // RGB colours under a white (D65-like) light: spectral ≈ rgb mode.
+    let lights =
+        json!([{"position": [0.2, 0.3, 1, 0], "diffuse": [0.9, 0.9, 0.9], "specular": [0, 0, 0]}]);
+    let material = json!({"diffuse": [0.7, 0.35, 0.15], "ambient": [0.2, 0.2, 0.2]});
+    let mut worst = 0.0f64;
+    let rgb = render(
+        &scene(quad_scene(lights.clone(), material.clone(), json!({}))),
+        &|_| {},
+    )
+    .unwrap()
+    .frame;
+    let spec = render(
+        &scene(quad_scene(
+            lights,
+            material,
+            json!({"mode": "spectral", "wavelengths": 32}),
+        )),
+        &|_| {},
+    )
+    .unwrap()
+    .frame;
+    for (a, b) in rgb.pixels.iter().zip(&spec.pixels) {
+        for c in 0..3 {
+            worst = worst.max((a[c] as f64 - b[c] as f64).abs());
+        }
+    }
+    println!("spectral (32 bins) vs rgb mode, white light: max |Δ| {worst:.2e} (linear)");
+    assert!(worst < 0.02, "{worst}");
+}
+
+/// A world light stays put when the camera moves (the quad's centre keeps
+/// its colour); an eye light moves with it.
+#[test]
+fn eye_lights_move_with_the_camera_world_lights_do_not() {
+    let centre = |space: &str, eye: [f64; 3]| {
+        let mut v = quad_scene(
+            json!([{"space": space, "position": [0, 0, 1, 0], "diffuse": [1, 1, 1], "specular": [0, 0, 0]}]),
+            json!({"diffuse": [0.8, 0.8, 0.8], "ambient": [0, 0, 0]}),
+            json!({}),
+        );
+        v["camera"]["eye"] = json!(eye);
+        v["light_model"] = json!({"ambient": [0, 0, 0]});
+        pixel(&render(&scene(v), &|_| {}).unwrap().frame, 20, 20)[0]
+    };
+    let (w1, w2) = (
+        centre("world", [0.0, 0.0, 5.0]),
+        centre("world", [3.0, 0.0, 4.0]),
+    );
+    let (e1, e2) = (
+        centre("eye", [0.0, 0.0, 5.0]),
+        centre("eye", [3.0, 0.0, 4.0]),
+    );
+    assert!((w1 - w2).abs() < 1e-6, "world light: {w1} vs {w2}");
+    assert!((e1 - e2).abs() > 0.05, "eye light: {e1} vs {e2}");
+}
+
+fn prism() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_prism"))
+}
+
+#[test]
+fn cli_render_errors_and_atomic_output() {
+    let dir = tempfile::tempdir().unwrap();
+    let good = quad_scene(json!([{}]), json!({"diffuse": [0.5, 0.5, 0.5]}), json!({}));
+    let path = dir.path().join("s.json");
+    std::fs::write(&path, good.to_string()).unwrap();
+    let out = dir.path().join("out.png");
+    let ok = prism()
+        .args([
+            "render",
+            path.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        ok.status.success(),
+        "{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+    assert!(out.exists());
+    let exr = dir.path().join("out.exr");
+    let ok = prism()
+        .args([
+            "render",
+            path.to_str().unwrap(),
+            "-o",
+            exr.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(ok.status.success() && exr.exists());
+
+    let mut bad = good.clone();
+    bad["lights"][0]["spot_cutoff"] = json!(120);
+    std::fs::write(&path, bad.to_string()).unwrap();
+    let target = dir.path().join("bad.png");
+    let r = prism()
+        .args([
+            "render",
+            path.to_str().unwrap(),
+            "-o",
+            target.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(1));
+    let e = String::from_utf8_lossy(&r.stderr);
+    assert!(
+        e.contains("lights[0].spot_cutoff: 120 is outside [0, 90] ∪ {180}"),
+        "{e}"
+    );
+    assert!(!target.exists(), "no output on failure");
+
+    let r = prism()
+        .args(["render", path.to_str().unwrap(), "-o", "x.jpg"])
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(2));
+    let r = prism()
+        .args([
+            "render",
+            path.to_str().unwrap(),
+            "-o",
+            "x.png",
+            "--width",
+            "100000",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(2));
+    // Only the temporary files' directory entries: none left behind.
+    let left: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().starts_with(".prism"))
+        .collect();
+    assert!(left.is_empty());
+}
+
+/// OBJ meshes (tobj), CSV colours, two-sided lighting through the renderer.
+#[test]
+fn obj_meshes_csv_colours_and_back_faces() {
+    let dir = tempfile::tempdir().unwrap();
+    // A square in z = 0 as an OBJ, wound counter-clockwise from +z.
+    std::fs::write(
+        dir.path().join("sq.obj"),
+        "v -2 -2 0\nv 2 -2 0\nv 2 2 0\nv -2 2 0\nf 1 2 3\nf 1 3 4\n",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.path().join("r.csv"),
+        "wavelength,flat\n380,0.25\n780,0.25\n",
+    )
+    .unwrap();
+    let mk = |eye: [f64; 3], two_sided: bool| {
+        let v = json!({
+            "image": {"width": 20, "height": 20},
+            "camera": {"eye": eye, "center": [0, 0, 0], "up": [0, 1, 0], "ortho": [-1, 1, -1, 1, 0.1, 100]},
+            "light_model": {"ambient": [0, 0, 0], "two_sided": two_sided},
+            "lights": [{"space": "eye", "position": [0, 0, 1, 0], "diffuse": [1, 1, 1], "specular": [0, 0, 0]}],
+            "materials": {"m": {"diffuse": {"csv": "r.csv", "column": "flat"}, "ambient": [0, 0, 0],
+                                "back": {"diffuse": [0.1, 0.6, 0.1], "ambient": [0, 0, 0]}}},
+            "objects": [{"shape": "mesh", "file": "sq.obj", "material": "m"}]
+        });
+        let s = Scene::from_json(&v.to_string(), dir.path()).unwrap();
+        pixel(&render(&s, &|_| {}).unwrap().frame, 10, 10)
+    };
+    // Front: the CSV's flat 0.25 reflectance under a white light, N·L = 1
+    // (the colour core's XYZ of 0.25 × D65 → sRGB: 0.25 each to 1e-3).
+    let front = mk([0.0, 0.0, 5.0], true);
+    for c in front {
+        assert!((c - 0.25).abs() < 1e-3, "{front:?}");
+    }
+    // Back, two-sided: the back material with −N facing the eye light.
+    let back = mk([0.0, 0.0, -5.0], true);
+    assert!(
+        (back[0] - 0.1).abs() < 1e-6 && (back[1] - 0.6).abs() < 1e-6,
+        "{back:?}"
+    );
+    // Back, one-sided: the front material with N facing away: black.
+    assert_eq!(mk([0.0, 0.0, -5.0], false), [0.0; 3]);
+    // A missing OBJ names the object.
+    let v = json!({
+        "image": {"width": 4, "height": 4},
+        "camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "ortho": [-1, 1, -1, 1, 0.1, 100]},
+        "materials": {"m": {}},
+        "objects": [{"shape": "mesh", "file": "missing.obj", "material": "m"}]
+    });
+    let s = Scene::from_json(&v.to_string(), dir.path()).unwrap();
+    let e = render(&s, &|_| {}).unwrap_err();
+    assert!(e.starts_with("objects[0].file"), "{e}");
+}

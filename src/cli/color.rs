@@ -16,7 +16,9 @@ use super::input::{self, Input};
 use super::output;
 use super::{CliError, CliResult, ColorArgs, Field, Format, Method, default_format};
 
-use prism::adaptation::ChromaticAdaptationTransform;
+use glam::DMat3;
+use prism::adaptation::{ChromaticAdaptationTransform, matrix_von_kries};
+use prism::models::common;
 
 /// Tolerance of `in_gamut` on the encoded values: half an 8-bit code value,
 /// so that e.g. the D65 spectrum (xy 0.31271, 0.32902) counts as sRGB's white.
@@ -222,7 +224,7 @@ fn compute(s: &Setup, input: &Input, needs: Needs) -> prism::Result<Colour> {
         input.name.clone(),
         report.to_array(),
         rel.to_array(),
-        white,
+        &White::new(s, white),
         needs,
     ))
 }
@@ -237,6 +239,35 @@ pub(super) fn perfect_reflector(sd: &SampledSpectrum) -> prism::Result<SampledSp
     )
 }
 
+/// The reference white and what follows from it alone, built once per white
+/// rather than once per colour (`--rows` shares one over every row).
+pub(super) struct White {
+    /// XYZ, Y = 1.
+    xyz: [f64; 3],
+    xy: [f64; 2],
+    /// The chromatic adaptation from `xy` to the colourspace's whitepoint,
+    /// when reflectance is adapted.  Applied in two steps (adapt, then the
+    /// colourspace's XYZ→RGB) exactly as `xyz_to_rgb_adapted` does, so the
+    /// output is the same to the bit; the single product matrix would differ
+    /// by rounding.
+    cat: Option<DMat3>,
+}
+
+impl White {
+    pub fn new(s: &Setup, xyz: [f64; 3]) -> Self {
+        let xy = cie_xyy::xyz_to_xy(xyz);
+        let cat = match (&s.reflectance, s.adaptation) {
+            (Some(_), Some(cat)) => Some(matrix_von_kries(
+                cie_xyy::xy_to_xyz(xy),
+                cie_xyy::xy_to_xyz(s.colourspace.whitepoint()),
+                cat,
+            )),
+            _ => None,
+        };
+        White { xyz, xy, cat }
+    }
+}
+
 /// Every colour value from XYZ: `report` as output, `rel` on the Y = 100
 /// scale the models use, `white` the reference white (Y = 1).
 pub(super) fn derive(
@@ -244,10 +275,11 @@ pub(super) fn derive(
     name: String,
     report: [f64; 3],
     rel: [f64; 3],
-    white: [f64; 3],
+    white: &White,
     needs: Needs,
 ) -> Colour {
     let cs = s.colourspace;
+    let (white_xy, cat, white) = (white.xy, white.cat, white.xyz);
     let xyz1 = rel.map(|v| v / 100.0);
     let lab = if needs.lab {
         cie_lab::xyz_to_lab(xyz1, white)
@@ -259,10 +291,9 @@ pub(super) fn derive(
     } else {
         [0.0; 3]
     };
-    let white_xy = cie_xyy::xyz_to_xy(white);
-    let linear = match (&s.reflectance, s.adaptation) {
-        (Some(_), Some(cat)) => cs.xyz_to_rgb_adapted(xyz1, white_xy, cat),
-        _ => cs.xyz_to_rgb(xyz1),
+    let linear = match &cat {
+        Some(m) => cs.xyz_to_rgb(common::mul(m, xyz1)),
+        None => cs.xyz_to_rgb(xyz1),
     };
     let rgb = cs.transfer().encode3(linear);
     // hex, HSV, HSL, CMY and CMYK describe the displayable colour: clipped.

@@ -132,7 +132,14 @@ pub fn push_f64(out: &mut String, v: f64) {
         return;
     }
     let mut buffer = ryu::Buffer::new();
-    let s = buffer.format_finite(v).as_bytes();
+    let text = buffer.format_finite(v);
+    // Without an exponent (1e-5 <= |v| < 1e16) ryu's text, non-integral
+    // here, is already `Display`'s: the same shortest digits, plainly laid.
+    if !text.contains('e') {
+        out.push_str(text);
+        return;
+    }
+    let s = text.as_bytes();
     let (negative, s) = match s.split_first() {
         Some((b'-', rest)) => (true, rest),
         _ => (false, s),

@@ -3,11 +3,13 @@
 //! A header row of wavelengths (its first cell may name a name column:
 //! `name,380,385,…`), then one spectrum per row; `#` comments and blank lines
 //! skipped; `,`, `;` or tab delimited (the header's delimiter holds for the
-//! whole file).  The file is read [`CHUNK_BYTES`] at a time (whole lines):
-//! each chunk is split into lines and parsed in parallel into one row-major buffer, integrated with one
-//! [`XyzWeights`] prepared from the header (rayon), turned into colours and
-//! rendered in parallel, and written in order before the next chunk is read —
-//! memory stays constant whatever the number of rows.
+//! whole file).  The file is read [`CHUNK_BYTES`] at a time (whole lines) by
+//! a reader thread; each chunk is cut at line ends into [`PIECES`] pieces,
+//! and one rayon task per piece parses its lines (memchr for line ends, an
+//! eight-bytes-at-a-time decimal parser) and integrates them with one
+//! [`XyzWeights`] prepared from the header; a second parallel pass turns
+//! each piece into colours and text; the chunk is written in order before
+//! the next one is taken — memory stays constant whatever the number of rows.
 
 use std::io::{BufRead, BufReader, IsTerminal};
 use std::ops::Range;
@@ -25,8 +27,6 @@ use super::{CliError, CliResult, Field, Format};
 
 /// Inputs above either size get a progress bar (when stderr is a terminal).
 const LARGE_ROWS: u64 = 10_000;
-/// Rows rendered to text per parallel task.
-const RENDER_BLOCK: usize = 256;
 const LARGE_BYTES: u64 = 10 << 20;
 
 const LAYOUT: &str = "expected a header row of wavelengths in nm (optionally after a name \
@@ -49,45 +49,19 @@ impl Header {
 /// Raw input read ahead by the reader thread: whole lines (the last one may
 /// lack its line ending only at the end of the input).
 struct Chunk {
+    /// The chunk is `buf[..len]`.
     buf: Vec<u8>,
+    len: usize,
     /// Bytes of the input read so far.
     bytes: u64,
 }
 
-/// A data line: its number and its range in the chunk's buffer.
-type Span = (usize, Range<usize>);
-
 /// Bytes of input handed over at a time (more when a line is longer).
 const CHUNK_BYTES: usize = 4 << 20;
-/// Pieces a chunk is split into for finding its lines in parallel.
+/// Room read past a chunk's end to finish its last line, at least.
+const SLACK: usize = 64 << 10;
+/// Pieces a chunk is split into for parsing and rendering in parallel.
 const PIECES: usize = 32;
-
-/// The data lines of `buf[range]` (whole lines): line numbers counted from
-/// 1 at its start, ranges in `buf` without line endings; comments and
-/// blank lines skipped.  Returns the number of lines seen.
-fn split_lines(buf: &[u8], range: Range<usize>, spans: &mut Vec<(usize, Range<usize>)>) -> usize {
-    let mut line = 0;
-    let mut start = range.start;
-    while start < range.end {
-        let stop = memchr_nl(&buf[start..range.end]).map_or(range.end, |i| start + i);
-        line += 1;
-        let mut end = stop;
-        while end > start && buf[end - 1] == b'\r' {
-            end -= 1;
-        }
-        let content = buf[start..end].trim_ascii();
-        if !content.is_empty() && !content.starts_with(b"#") {
-            spans.push((line, start..end));
-        }
-        start = stop + 1;
-    }
-    line
-}
-
-#[inline]
-fn memchr_nl(bytes: &[u8]) -> Option<usize> {
-    bytes.iter().position(|&b| b == b'\n')
-}
 
 /// Lines of the input, comments and blank lines skipped, appended to a
 /// caller's buffer.
@@ -253,6 +227,44 @@ const POW10: [f64; 23] = [
     1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
 ];
 
+/// 10^k for the up to eight digits [`digits_value`] reads at once.
+const POW10_U64: [u64; 9] = [
+    1,
+    10,
+    100,
+    1_000,
+    10_000,
+    100_000,
+    1_000_000,
+    10_000_000,
+    100_000_000,
+];
+
+/// How many of the eight bytes of `word` (little-endian: the first byte is
+/// the lowest) are ASCII digits before the first that is not.  Per byte,
+/// `b − '0'` has its top bit set when `b < '0'`, and `b − '0' + 0x76` when
+/// `b > '9'`; below the first non-digit no byte borrows or carries, so the
+/// lowest flagged byte is exact (bytes above it may be garbage: ignored).
+#[inline]
+fn leading_digits(word: u64) -> usize {
+    let d = word.wrapping_sub(0x3030_3030_3030_3030);
+    let flags = (d | d.wrapping_add(0x7676_7676_7676_7676)) & 0x8080_8080_8080_8080;
+    (flags.trailing_zeros() / 8) as usize
+}
+
+/// The value of the first `k` (1..=8) bytes of `word`, ASCII digits: moved
+/// to the top so that they read as an eight-digit number with leading
+/// zeros, then combined in pairs, quads and halves by three multiplications
+/// (the SWAR method of simdjson and fast_float).
+#[inline]
+fn digits_value(word: u64, k: usize) -> u64 {
+    let v = word.wrapping_sub(0x3030_3030_3030_3030) << (8 * (8 - k));
+    let v = v.wrapping_mul(10).wrapping_add(v >> 8);
+    let lo = (v & 0x0000_00ff_0000_00ff).wrapping_mul(100 + (1_000_000 << 32));
+    let hi = ((v >> 16) & 0x0000_00ff_0000_00ff).wrapping_mul(1 + (10_000 << 32));
+    lo.wrapping_add(hi) >> 32
+}
+
 /// Plain decimals (`-0.375522`, `12`, `3.`) with at most 15 digits: the
 /// digits as an exact integer over an exact power of ten, one correctly
 /// rounded division — the same f64 `str::parse` gives (Clinger's fast path).
@@ -306,7 +318,9 @@ fn parse_plain_row(bytes: &[u8], delimiter: u8, values: &mut [f64]) -> bool {
         let mut mantissa: u64 = 0;
         let int_start = pos;
         while pos < n && bytes[pos].is_ascii_digit() {
-            mantissa = mantissa * 10 + u64::from(bytes[pos] - b'0');
+            mantissa = mantissa
+                .wrapping_mul(10)
+                .wrapping_add(u64::from(bytes[pos] - b'0'));
             pos += 1;
         }
         let mut digits = pos - int_start;
@@ -314,8 +328,27 @@ fn parse_plain_row(bytes: &[u8], delimiter: u8, values: &mut [f64]) -> bool {
         if pos < n && bytes[pos] == b'.' {
             pos += 1;
             let frac_start = pos;
+            // Eight bytes at a time while eight remain (`0.375522,` takes
+            // one step), then byte by byte; overflow wraps, and more than 15
+            // digits go to the general parser below anyway.
+            while pos + 8 <= n {
+                let word = u64::from_le_bytes(bytes[pos..pos + 8].try_into().unwrap_or([0; 8]));
+                let k = leading_digits(word);
+                if k == 0 {
+                    break;
+                }
+                mantissa = mantissa
+                    .wrapping_mul(POW10_U64[k])
+                    .wrapping_add(digits_value(word, k));
+                pos += k;
+                if k < 8 {
+                    break;
+                }
+            }
             while pos < n && bytes[pos].is_ascii_digit() {
-                mantissa = mantissa * 10 + u64::from(bytes[pos] - b'0');
+                mantissa = mantissa
+                    .wrapping_mul(10)
+                    .wrapping_add(u64::from(bytes[pos] - b'0'));
                 pos += 1;
             }
             decimals = pos - frac_start;
@@ -325,7 +358,9 @@ fn parse_plain_row(bytes: &[u8], delimiter: u8, values: &mut [f64]) -> bool {
         if digits == 0 || digits > 15 {
             return false;
         }
-        let v = mantissa as f64 / POW10[decimals];
+        // Below 2^53 the signed conversion is exact (and cheaper than the
+        // unsigned one without AVX-512).
+        let v = (mantissa as i64) as f64 / POW10[decimals];
         *slot = if negative { -v } else { v };
         while pos < n && blank(bytes[pos]) {
             pos += 1;
@@ -535,194 +570,76 @@ pub fn run(
         .and_then(|s| s.to_str())
         .unwrap_or(&source)
         .to_owned();
-    let needs = Needs::of(fields);
-    let cs = setup.colourspace;
+
+    let white = color::White::new(setup, prepared.white);
+    let job = Job {
+        source: &source,
+        header: &header,
+        weights: &prepared.weights,
+        setup,
+        white: &white,
+        fields,
+        format,
+        swatch,
+        stem: &stem,
+    };
 
     let mut sink = Sink::open(output)?;
     let mut progress = Progress::new(size);
     progress.update(0, 0);
-    let mut values = Vec::new();
-    let mut xyz = Vec::new();
     let mut done = 0usize;
     // Lines before the current chunk (the header's included).
     let mut lines_before = lines.line;
-    let mut spans: Vec<Span> = Vec::new();
+    // One values buffer per piece, kept over chunks (no per-chunk allocation).
+    let mut scratch: Vec<Vec<f64>> = (0..PIECES).map(|_| vec![0.0; BLOCK_ROWS * bands]).collect();
     // A reader thread fills the next chunk while this one is computed; at
     // most three chunks exist at once (filling, queued, in work).
     let (tx, rx) = std::sync::mpsc::sync_channel::<std::io::Result<Chunk>>(1);
     let (recycle, recycled) = std::sync::mpsc::channel::<Chunk>();
-    let mut reader_lines = lines;
-    let reader = std::thread::spawn(move || {
-        let lines = &mut reader_lines;
-        let mut carry: Vec<u8> = Vec::new();
-        loop {
-            let mut chunk = recycled.try_recv().unwrap_or_else(|_| Chunk {
-                buf: Vec::with_capacity(CHUNK_BYTES + (64 << 10)),
-                bytes: 0,
-            });
-            chunk.buf.clear();
-            chunk.buf.append(&mut carry);
-            let filled = (|| -> std::io::Result<bool> {
-                loop {
-                    let len = chunk.buf.len();
-                    let want = CHUNK_BYTES.max(len + (64 << 10));
-                    chunk.buf.resize(want, 0);
-                    let n = loop {
-                        match std::io::Read::read(&mut lines.reader, &mut chunk.buf[len..]) {
-                            Ok(n) => break n,
-                            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
-                            Err(e) => {
-                                chunk.buf.truncate(len);
-                                return Err(e);
-                            }
-                        }
-                    };
-                    chunk.buf.truncate(len + n);
-                    lines.bytes += n as u64;
-                    if n == 0 {
-                        return Ok(true);
-                    }
-                    if chunk.buf.len() >= CHUNK_BYTES
-                        && let Some(p) = chunk.buf.iter().rposition(|&b| b == b'\n')
-                    {
-                        carry.extend_from_slice(&chunk.buf[p + 1..]);
-                        chunk.buf.truncate(p + 1);
-                        return Ok(false);
-                    }
-                }
-            })();
-            chunk.bytes = lines.bytes;
-            let (sent, last) = match filled {
-                Ok(eof) => {
-                    let last = eof && chunk.buf.is_empty();
-                    (tx.send(Ok(chunk)), last)
-                }
-                Err(e) => (tx.send(Err(e)), true),
-            };
-            if sent.is_err() || last {
-                return;
-            }
-        }
-    });
+    let reader = std::thread::spawn(move || read_chunks(lines, &tx, &recycled));
     for chunk in rx.iter() {
         let chunk = chunk.map_err(|e| {
             CliError::data(format!("{source}:{}: cannot read: {e}", lines_before + 1))
         })?;
-        if chunk.buf.is_empty() {
+        let buf = &chunk.buf[..chunk.len];
+        if buf.is_empty() {
             break;
         }
-        // The chunk's lines, found in parallel pieces cut at line ends.
-        let buf = &chunk.buf;
+        // Pieces cut at line ends, each parsed and integrated by one task.
         let mut cuts = vec![0usize];
         for k in 1..PIECES {
             let at = (buf.len() * k / PIECES).max(*cuts.last().unwrap_or(&0));
-            let cut = buf[at..]
-                .iter()
-                .position(|&b| b == b'\n')
-                .map_or(buf.len(), |i| at + i + 1);
+            let cut = memchr::memchr(b'\n', &buf[at..]).map_or(buf.len(), |i| at + i + 1);
             cuts.push(cut);
         }
         cuts.push(buf.len());
-        let pieces: Vec<(usize, Vec<Span>)> = cuts
+        let parsed: Vec<CliResult<Piece>> = cuts
             .par_windows(2)
-            .map(|w| {
-                let mut s = Vec::new();
-                let n = split_lines(buf, w[0]..w[1], &mut s);
-                (n, s)
-            })
+            .zip(scratch.par_iter_mut())
+            .map(|(w, values)| job.parse_piece(buf, w[0]..w[1], lines_before, values))
             .collect();
-        spans.clear();
-        for (n, piece) in pieces {
-            spans.extend(piece.into_iter().map(|(l, r)| (lines_before + l, r)));
-            lines_before += n;
+        // The first parse error of the chunk, in row order, wins (as before
+        // any colour is derived).
+        let pieces = parsed.into_iter().collect::<CliResult<Vec<Piece>>>()?;
+        // Each piece's first line and row, for messages and default names.
+        let mut starts = Vec::with_capacity(pieces.len());
+        let (mut line, mut row) = (lines_before, done);
+        for p in &pieces {
+            starts.push((line, row));
+            line += p.lines;
+            row += p.xyz.len();
         }
-        if spans.is_empty() {
+        lines_before = line;
+        let n = row - done;
+        if n == 0 {
             let _ = recycle.send(chunk);
             continue;
         }
-        let spans = &spans;
-        let n = spans.len();
-        if values.len() < n * bands {
-            values.resize(n * bands, 0.0);
-            xyz.resize(n, Xyz::default());
-        }
-        let parsed: Vec<CliResult<Range<usize>>> = values[..n * bands]
-            .par_chunks_mut(bands)
-            .zip(spans.par_iter())
-            .map(|(v, (line, r))| parse_row(&source, &header, buf, *line, r.clone(), v))
-            .collect();
-        let names = parsed.into_iter().collect::<CliResult<Vec<_>>>()?;
-        prepared
-            .weights
-            .apply_batch_into(&values[..n * bands], &mut xyz[..n])
-            .map_err(|e| CliError::data(format!("{source}: {e}")))?;
         let first_chunk = done == 0;
-        let colour_of = |i: usize| -> CliResult<color::Colour> {
-            let line = spans[i].0;
-            let raw = xyz[i].to_array();
-            if raw.iter().any(|v| !v.is_finite()) {
-                let e = Error::Overflow {
-                    operation: "the tristimulus sum",
-                };
-                return Err(CliError::data(format!(
-                    "{source}:{line}: {e}; expected spectral values of moderate size"
-                )));
-            }
-            let (report, rel) = if setup.reflectance.is_some() {
-                (raw, raw)
-            } else {
-                let y = raw[1];
-                if y.is_nan() || y <= 0.0 {
-                    let e = Error::ZeroNormalisation {
-                        what: "the source's luminance Y",
-                        value: y,
-                    };
-                    return Err(CliError::data(format!(
-                        "{source}:{line}: {e}; expected an emission spectrum with Y > 0 \
-                         (or use --reflectance)"
-                    )));
-                }
-                let rel = [raw[0] / y * 100.0, 100.0, raw[2] / y * 100.0];
-                (if setup.absolute { raw } else { rel }, rel)
-            };
-            let name = if header.has_name {
-                unquote(std::str::from_utf8(&buf[names[i].clone()]).unwrap_or_default())
-            } else {
-                format!("{stem}[{}]", done + i)
-            };
-            Ok(color::derive(
-                setup,
-                name,
-                report,
-                rel,
-                prepared.white,
-                needs,
-            ))
-        };
-        // Blocks of rows rendered in parallel, each into one string.
-        let rendered: Vec<CliResult<String>> = (0..n.div_ceil(RENDER_BLOCK))
-            .into_par_iter()
-            .map(|b| {
-                let mut out = String::with_capacity(RENDER_BLOCK * 160);
-                for i in b * RENDER_BLOCK..n.min((b + 1) * RENDER_BLOCK) {
-                    let c = colour_of(i)?;
-                    let first = first_chunk && i == 0;
-                    match format {
-                        Format::Json => {
-                            out.push_str(if first { "  " } else { ",\n  " });
-                            out.push_str(&color::json_object(&c, fields, cs));
-                        }
-                        Format::Csv => color::csv_record_into(&mut out, &c, fields, cs),
-                        Format::Table => {
-                            if !first {
-                                out.push('\n');
-                            }
-                            color::table_entry(&mut out, &c, fields, cs, swatch);
-                        }
-                    }
-                }
-                Ok(out)
-            })
+        let rendered: Vec<CliResult<String>> = pieces
+            .par_iter()
+            .zip(starts.par_iter())
+            .map(|(p, &(line, row))| job.render_piece(buf, p, line, row, first_chunk && row == 0))
             .collect();
         // Errors of this chunk come before any of its output: in a file the
         // temporary is dropped; on stdout only whole earlier chunks are out.
@@ -760,9 +677,284 @@ pub fn run(
     sink.finish()
 }
 
+/// Fill chunks of whole lines from `lines` and send them, until the end of
+/// the input (an empty chunk), a read error, or the receiver hanging up.
+/// Buffers come back through `recycled` and are reused as they are: bytes
+/// past `len` are stale, never zeroed again.
+fn read_chunks(
+    mut lines: Lines,
+    tx: &std::sync::mpsc::SyncSender<std::io::Result<Chunk>>,
+    recycled: &std::sync::mpsc::Receiver<Chunk>,
+) {
+    let mut carry: Vec<u8> = Vec::new();
+    loop {
+        let mut chunk = recycled.try_recv().unwrap_or_else(|_| Chunk {
+            buf: Vec::new(),
+            len: 0,
+            bytes: 0,
+        });
+        let need = CHUNK_BYTES.max(carry.len()) + SLACK;
+        if chunk.buf.len() < need {
+            chunk.buf.resize(need, 0);
+        }
+        chunk.buf[..carry.len()].copy_from_slice(&carry);
+        chunk.len = carry.len();
+        carry.clear();
+        let filled = (|| -> std::io::Result<bool> {
+            loop {
+                let len = chunk.len;
+                let want = CHUNK_BYTES.max(len + SLACK);
+                if chunk.buf.len() < want {
+                    chunk.buf.resize(want, 0);
+                }
+                let n = loop {
+                    match std::io::Read::read(&mut lines.reader, &mut chunk.buf[len..want]) {
+                        Ok(n) => break n,
+                        Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+                        Err(e) => return Err(e),
+                    }
+                };
+                chunk.len = len + n;
+                lines.bytes += n as u64;
+                if n == 0 {
+                    return Ok(true);
+                }
+                if chunk.len >= CHUNK_BYTES
+                    && let Some(p) = memchr::memrchr(b'\n', &chunk.buf[..chunk.len])
+                {
+                    carry.extend_from_slice(&chunk.buf[p + 1..chunk.len]);
+                    chunk.len = p + 1;
+                    return Ok(false);
+                }
+            }
+        })();
+        chunk.bytes = lines.bytes;
+        let (sent, last) = match filled {
+            Ok(eof) => {
+                let last = eof && chunk.len == 0;
+                (tx.send(Ok(chunk)), last)
+            }
+            Err(e) => (tx.send(Err(e)), true),
+        };
+        if sent.is_err() || last {
+            return;
+        }
+    }
+}
+
+/// Rows parsed before each call of the batch kernel within a piece.
+const BLOCK_ROWS: usize = 64;
+
+/// One piece's data rows, parsed and integrated: per row its line (counted
+/// from 1 at the piece's start) and its name's range in the chunk, and XYZ.
+struct Piece {
+    /// Lines in the piece, comments and blank lines included.
+    lines: usize,
+    rows: Vec<(usize, Range<usize>)>,
+    xyz: Vec<Xyz>,
+}
+
+/// What every piece of every chunk shares.
+struct Job<'a> {
+    source: &'a str,
+    header: &'a Header,
+    weights: &'a XyzWeights,
+    setup: &'a Setup,
+    white: &'a color::White,
+    fields: &'a [Field],
+    format: Format,
+    swatch: bool,
+    stem: &'a str,
+}
+
+impl Job<'_> {
+    /// Parse the whole lines of `buf[range]` and integrate them, `values`
+    /// holding [`BLOCK_ROWS`] rows at a time.  On a bad row the piece stops:
+    /// its line number, counted only then, goes into the message.
+    fn parse_piece(
+        &self,
+        buf: &[u8],
+        range: Range<usize>,
+        lines_before: usize,
+        values: &mut [f64],
+    ) -> CliResult<Piece> {
+        let bands = self.header.wavelengths.len();
+        let mut piece = Piece {
+            lines: 0,
+            rows: Vec::with_capacity((range.end - range.start) / (bands * 4 + 1) + 1),
+            xyz: Vec::new(),
+        };
+        let mut block = 0;
+        let mut start = range.start;
+        while start < range.end {
+            let stop =
+                memchr::memchr(b'\n', &buf[start..range.end]).map_or(range.end, |i| start + i);
+            piece.lines += 1;
+            let mut end = stop;
+            while end > start && buf[end - 1] == b'\r' {
+                end -= 1;
+            }
+            let content = buf[start..end].trim_ascii();
+            if !content.is_empty() && !content.starts_with(b"#") {
+                let slot = &mut values[block * bands..(block + 1) * bands];
+                match parse_row(self.source, self.header, buf, piece.lines, start..end, slot) {
+                    Ok(name) => piece.rows.push((piece.lines, name)),
+                    Err(_) => {
+                        let line = lines_before
+                            + memchr::memchr_iter(b'\n', &buf[..range.start]).count()
+                            + piece.lines;
+                        return Err(parse_row(
+                            self.source,
+                            self.header,
+                            buf,
+                            line,
+                            start..end,
+                            slot,
+                        )
+                        .err()
+                        .unwrap_or_else(|| {
+                            CliError::data(format!("{}:{line}: bad row", self.source))
+                        }));
+                    }
+                }
+                block += 1;
+                if block == BLOCK_ROWS {
+                    self.integrate(&values[..block * bands], &mut piece.xyz)?;
+                    block = 0;
+                }
+            }
+            start = stop + 1;
+        }
+        self.integrate(&values[..block * bands], &mut piece.xyz)?;
+        Ok(piece)
+    }
+
+    /// Append the XYZ of the rows in `values` to `xyz`.
+    fn integrate(&self, values: &[f64], xyz: &mut Vec<Xyz>) -> CliResult<()> {
+        let bands = self.header.wavelengths.len();
+        let k = values.len() / bands;
+        if k == 0 {
+            return Ok(());
+        }
+        let at = xyz.len();
+        xyz.resize(at + k, Xyz::default());
+        self.weights
+            .apply_batch_into(values, &mut xyz[at..])
+            .map_err(|e| CliError::data(format!("{}: {e}", self.source)))
+    }
+
+    /// A piece's output: its first line is `line_base + 1`-based counting
+    /// from there, its first row is the `row_base`-th of the input.
+    fn render_piece(
+        &self,
+        buf: &[u8],
+        piece: &Piece,
+        line_base: usize,
+        row_base: usize,
+        first: bool,
+    ) -> CliResult<String> {
+        let (setup, source) = (self.setup, self.source);
+        let cs = setup.colourspace;
+        let needs = Needs::of(self.fields);
+        let mut out = String::with_capacity(piece.xyz.len() * 160);
+        for (i, ((local, name), xyz)) in piece.rows.iter().zip(&piece.xyz).enumerate() {
+            let line = line_base + local;
+            let raw = xyz.to_array();
+            if raw.iter().any(|v| !v.is_finite()) {
+                let e = Error::Overflow {
+                    operation: "the tristimulus sum",
+                };
+                return Err(CliError::data(format!(
+                    "{source}:{line}: {e}; expected spectral values of moderate size"
+                )));
+            }
+            let (report, rel) = if setup.reflectance.is_some() {
+                (raw, raw)
+            } else {
+                let y = raw[1];
+                if y.is_nan() || y <= 0.0 {
+                    let e = Error::ZeroNormalisation {
+                        what: "the source's luminance Y",
+                        value: y,
+                    };
+                    return Err(CliError::data(format!(
+                        "{source}:{line}: {e}; expected an emission spectrum with Y > 0 \
+                         (or use --reflectance)"
+                    )));
+                }
+                let rel = [raw[0] / y * 100.0, 100.0, raw[2] / y * 100.0];
+                (if setup.absolute { raw } else { rel }, rel)
+            };
+            let name = if self.header.has_name {
+                unquote(std::str::from_utf8(&buf[name.clone()]).unwrap_or_default())
+            } else {
+                format!("{}[{}]", self.stem, row_base + i)
+            };
+            let c = color::derive(setup, name, report, rel, self.white, needs);
+            match self.format {
+                Format::Json => {
+                    out.push_str(if first && i == 0 { "  " } else { ",\n  " });
+                    out.push_str(&color::json_object(&c, self.fields, cs));
+                }
+                Format::Csv => color::csv_record_into(&mut out, &c, self.fields, cs),
+                Format::Table => {
+                    if !(first && i == 0) {
+                        out.push('\n');
+                    }
+                    color::table_entry(&mut out, &c, self.fields, cs, self.swatch);
+                }
+            }
+        }
+        Ok(out)
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::{fast_f64, parse_plain_row};
+    use super::{digits_value, fast_f64, leading_digits, parse_plain_row};
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(20_000))]
+
+        /// The eight-byte digit scan and value against byte-by-byte.
+        #[test]
+        fn swar_digits_equal_bytewise(bytes in proptest::array::uniform8(prop_oneof![
+            4 => b'0'..=b'9',
+            1 => any::<u8>(),
+        ])) {
+            let word = u64::from_le_bytes(bytes);
+            let k = bytes.iter().take_while(|b| b.is_ascii_digit()).count();
+            prop_assert_eq!(leading_digits(word), k);
+            for j in 1..=k {
+                let want = bytes[..j].iter().fold(0u64, |a, &b| a * 10 + u64::from(b - b'0'));
+                prop_assert_eq!(digits_value(word, j), want);
+            }
+        }
+
+        /// Rows of decimals (and near misses) parse to the bits of
+        /// `str::parse`, or go to the general parser.
+        #[test]
+        fn plain_rows_equal_std_parse(
+            cells in proptest::collection::vec("[-+]?[0-9]{0,4}(\\.[0-9]{0,18})?([eE][0-9])?", 1..6),
+            pad in " ?",
+        ) {
+            let row = cells.iter().map(|c| format!("{pad}{c}")).collect::<Vec<_>>().join(",");
+            let mut got = vec![0.0; cells.len()];
+            if parse_plain_row(row.as_bytes(), b',', &mut got) {
+                for (c, g) in cells.iter().zip(&got) {
+                    let want: f64 = c.parse().unwrap();
+                    prop_assert_eq!(g.to_bits(), want.to_bits(), "{} in {}", c, row);
+                }
+            } else {
+                // Only cells the fast path must not take are refused.
+                prop_assert!(cells.iter().any(|c| {
+                    let digits = c.bytes().filter(u8::is_ascii_digit).count();
+                    digits == 0 || digits > 15 || c.contains(['e', 'E'])
+                }), "{}", row);
+            }
+        }
+    }
 
     #[test]
     fn plain_rows() {

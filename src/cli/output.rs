@@ -93,6 +93,19 @@ impl Sink {
         }
     }
 
+    /// To a file: flush and sync what is written so far, so that the disk
+    /// writes overlap the work still to come and the final sync in
+    /// [`finish`](Sink::finish) has little left to wait for.  Stdout: nothing.
+    pub fn sync_data(&mut self) -> CliResult<()> {
+        match &mut self.kind {
+            SinkKind::Stdout(_) => Ok(()),
+            SinkKind::File { writer, path } => writer
+                .flush()
+                .and_then(|()| writer.get_ref().as_file().sync_data())
+                .map_err(|e| file_error(path, &e)),
+        }
+    }
+
     /// Flush stdout, or sync the temporary file and rename it over the target.
     pub fn finish(self) -> CliResult<()> {
         match self.kind {

@@ -258,11 +258,72 @@ fn leading_digits(word: u64) -> usize {
 /// (the SWAR method of simdjson and fast_float).
 #[inline]
 fn digits_value(word: u64, k: usize) -> u64 {
-    let v = word.wrapping_sub(0x3030_3030_3030_3030) << (8 * (8 - k));
+    combine_digits(word.wrapping_sub(0x3030_3030_3030_3030), k)
+}
+
+/// [`digits_value`] of digit values (0..=9 per byte) rather than ASCII.
+#[inline]
+fn combine_digits(d: u64, k: usize) -> u64 {
+    let v = d << (8 * (8 - k));
     let v = v.wrapping_mul(10).wrapping_add(v >> 8);
     let lo = (v & 0x0000_00ff_0000_00ff).wrapping_mul(100 + (1_000_000 << 32));
     let hi = ((v >> 16) & 0x0000_00ff_0000_00ff).wrapping_mul(1 + (10_000 << 32));
     lo.wrapping_add(hi) >> 32
+}
+
+/// The layout of a cell `DDD.DDDD` (no sign or blanks) of at most eight
+/// bytes, learnt from one cell and tried first on the next: columns of a
+/// file tend to share it, and checking a known layout takes a few word
+/// operations and one predictable branch, where finding it takes a chain
+/// of dependent steps per cell.
+#[derive(Clone, Copy)]
+struct Shape {
+    /// Bytes of the cell (digits and dot).
+    width: usize,
+    /// Integer digits (the dot's index).
+    int: usize,
+    /// 0xff over the cell's digit bytes.
+    digits: u64,
+    /// 0xff over the integer digits' bytes.
+    low: u64,
+    /// 10^fraction digits.
+    scale: f64,
+}
+
+impl Shape {
+    fn new(int: usize, frac: usize) -> Option<Shape> {
+        let width = int + 1 + frac;
+        if !(2..=8).contains(&width) {
+            return None;
+        }
+        let bytes = |k: usize| if k == 0 { 0 } else { u64::MAX >> (64 - 8 * k) };
+        Some(Shape {
+            width,
+            int,
+            digits: bytes(width) & !(0xff << (8 * int)),
+            low: bytes(int),
+            scale: POW10[frac],
+        })
+    }
+
+    /// The value of `word`'s first bytes if they have this layout (the byte
+    /// after them is the caller's to check).
+    #[inline]
+    fn value(&self, word: u64) -> Option<f64> {
+        let y = word ^ 0x3030_3030_3030_3030;
+        // Per byte, exactly: a digit's `y` is 0..=9, i.e. a clear high
+        // nibble and a low nibble that 6 does not carry out of.
+        let bad = (y & 0xf0f0_f0f0_f0f0_f0f0)
+            | ((y & 0x0f0f_0f0f_0f0f_0f0f).wrapping_add(0x0606_0606_0606_0606)
+                & 0x1010_1010_1010_1010);
+        if bad & self.digits != 0 || (word >> (8 * self.int)) as u8 != b'.' {
+            return None;
+        }
+        // The digits without the dot, in the low `width - 1` bytes.
+        let packed = (y & self.low) | ((y >> 8) & !self.low);
+        let mantissa = combine_digits(packed, self.width - 1);
+        Some((mantissa as i64) as f64 / self.scale)
+    }
 }
 
 /// Plain decimals (`-0.375522`, `12`, `3.`) with at most 15 digits: the
@@ -307,7 +368,22 @@ fn parse_plain_row(bytes: &[u8], delimiter: u8, values: &mut [f64]) -> bool {
     let mut pos = 0;
     let blank = |b: u8| b == b' ' || (b == b'\t' && delimiter != b'\t');
     let last = values.len().wrapping_sub(1);
+    let mut shape: Option<Shape> = None;
     for (j, slot) in values.iter_mut().enumerate() {
+        // The previous cell's layout, then a delimiter: this cell is done.
+        if let Some(s) = shape
+            && pos + 8 < n
+            && j != last
+            && bytes[pos + s.width] == delimiter
+            && let Some(v) = s.value(u64::from_le_bytes(
+                bytes[pos..pos + 8].try_into().unwrap_or([0; 8]),
+            ))
+        {
+            *slot = v;
+            pos += s.width + 1;
+            continue;
+        }
+        let cell_start = pos;
         while pos < n && blank(bytes[pos]) {
             pos += 1;
         }
@@ -325,7 +401,8 @@ fn parse_plain_row(bytes: &[u8], delimiter: u8, values: &mut [f64]) -> bool {
         }
         let mut digits = pos - int_start;
         let mut decimals = 0;
-        if pos < n && bytes[pos] == b'.' {
+        let dotted = pos < n && bytes[pos] == b'.';
+        if dotted {
             pos += 1;
             let frac_start = pos;
             // Eight bytes at a time while eight remain (`0.375522,` takes
@@ -362,6 +439,12 @@ fn parse_plain_row(bytes: &[u8], delimiter: u8, values: &mut [f64]) -> bool {
         // unsigned one without AVX-512).
         let v = (mantissa as i64) as f64 / POW10[decimals];
         *slot = if negative { -v } else { v };
+        // A bare `DDD.DDDD` cell: its layout is tried on the next one.
+        shape = if dotted && int_start == cell_start {
+            Shape::new(digits - decimals, decimals)
+        } else {
+            None
+        };
         while pos < n && blank(bytes[pos]) {
             pos += 1;
         }
@@ -597,70 +680,64 @@ pub fn run(
     let (tx, rx) = std::sync::mpsc::sync_channel::<std::io::Result<Chunk>>(1);
     let (recycle, recycled) = std::sync::mpsc::channel::<Chunk>();
     let reader = std::thread::spawn(move || read_chunks(lines, &tx, &recycled));
+    // The previous chunk's text, written (and, to a file, synced) on this
+    // thread while the next chunk is computed on the rayon pool.
+    let mut pending: Vec<String> = Vec::new();
+    let write = |sink: &mut Sink, texts: &[String]| -> CliResult<()> {
+        for text in texts {
+            sink.write(text)?;
+        }
+        sink.sync_data()
+    };
     for chunk in rx.iter() {
-        let chunk = chunk.map_err(|e| {
-            CliError::data(format!("{source}:{}: cannot read: {e}", lines_before + 1))
-        })?;
+        let chunk = match chunk {
+            Ok(chunk) => chunk,
+            Err(e) => {
+                write(&mut sink, &pending)?;
+                return Err(CliError::data(format!(
+                    "{source}:{}: cannot read: {e}",
+                    lines_before + 1
+                )));
+            }
+        };
         let buf = &chunk.buf[..chunk.len];
         if buf.is_empty() {
             break;
         }
-        // Pieces cut at line ends, each parsed and integrated by one task.
-        let mut cuts = vec![0usize];
-        for k in 1..PIECES {
-            let at = (buf.len() * k / PIECES).max(*cuts.last().unwrap_or(&0));
-            let cut = memchr::memchr(b'\n', &buf[at..]).map_or(buf.len(), |i| at + i + 1);
-            cuts.push(cut);
-        }
-        cuts.push(buf.len());
-        let parsed: Vec<CliResult<Piece>> = cuts
-            .par_windows(2)
-            .zip(scratch.par_iter_mut())
-            .map(|(w, values)| job.parse_piece(buf, w[0]..w[1], lines_before, values))
-            .collect();
-        // The first parse error of the chunk, in row order, wins (as before
-        // any colour is derived).
-        let pieces = parsed.into_iter().collect::<CliResult<Vec<Piece>>>()?;
-        // Each piece's first line and row, for messages and default names.
-        let mut starts = Vec::with_capacity(pieces.len());
-        let (mut line, mut row) = (lines_before, done);
-        for p in &pieces {
-            starts.push((line, row));
-            line += p.lines;
-            row += p.xyz.len();
-        }
-        lines_before = line;
-        let n = row - done;
-        if n == 0 {
-            let _ = recycle.send(chunk);
-            continue;
-        }
-        let first_chunk = done == 0;
-        let rendered: Vec<CliResult<String>> = pieces
-            .par_iter()
-            .zip(starts.par_iter())
-            .map(|(p, &(line, row))| job.render_piece(buf, p, line, row, first_chunk && row == 0))
-            .collect();
-        // Errors of this chunk come before any of its output: in a file the
-        // temporary is dropped; on stdout only whole earlier chunks are out.
-        let rendered = rendered.into_iter().collect::<CliResult<Vec<String>>>()?;
-        if first_chunk {
-            match format {
-                Format::Json => sink.write("[\n")?,
-                Format::Csv => sink.write(&output::csv_line(&color::csv_header(fields)))?,
-                Format::Table => {}
+        let (written, computed) = std::thread::scope(|scope| {
+            let work = scope.spawn(|| job.chunk(buf, lines_before, done, &mut scratch));
+            let written = write(&mut sink, &pending);
+            let computed = work
+                .join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+            (written, computed)
+        });
+        // In order: the earlier chunk's write, then this chunk's errors
+        // (all before any of its output: in a file the temporary is dropped;
+        // on stdout only whole earlier chunks are out).
+        written?;
+        let (mut rendered, lines, n) = computed?;
+        pending.clear();
+        lines_before += lines;
+        if n > 0 {
+            if done == 0 {
+                match format {
+                    Format::Json => pending.push("[\n".into()),
+                    Format::Csv => pending.push(output::csv_line(&color::csv_header(fields))),
+                    Format::Table => {}
+                }
             }
+            pending.append(&mut rendered);
+            done += n;
         }
-        for text in &rendered {
-            sink.write(text)?;
-        }
-        done += n;
         progress.update(done as u64, chunk.bytes);
         if sink.closed() {
+            pending.clear();
             break;
         }
         let _ = recycle.send(chunk);
     }
+    write(&mut sink, &pending)?;
     drop(rx);
     // The reader ends at the end of the input, or at its next send once the
     // receiver is gone; it holds nothing that needs reporting.
@@ -768,6 +845,49 @@ struct Job<'a> {
 }
 
 impl Job<'_> {
+    /// One chunk (whole lines after `lines_before` lines and `done` rows):
+    /// its text per piece, its number of lines and of rows.
+    fn chunk(
+        &self,
+        buf: &[u8],
+        lines_before: usize,
+        done: usize,
+        scratch: &mut [Vec<f64>],
+    ) -> CliResult<(Vec<String>, usize, usize)> {
+        // Pieces cut at line ends, each parsed and integrated by one task.
+        let mut cuts = vec![0usize];
+        for k in 1..PIECES {
+            let at = (buf.len() * k / PIECES).max(*cuts.last().unwrap_or(&0));
+            let cut = memchr::memchr(b'\n', &buf[at..]).map_or(buf.len(), |i| at + i + 1);
+            cuts.push(cut);
+        }
+        cuts.push(buf.len());
+        let parsed: Vec<CliResult<Piece>> = cuts
+            .par_windows(2)
+            .zip(scratch.par_iter_mut())
+            .map(|(w, values)| self.parse_piece(buf, w[0]..w[1], lines_before, values))
+            .collect();
+        // The first parse error of the chunk, in row order, wins (as before
+        // any colour is derived).
+        let pieces = parsed.into_iter().collect::<CliResult<Vec<Piece>>>()?;
+        // Each piece's first line and row, for messages and default names.
+        let mut starts = Vec::with_capacity(pieces.len());
+        let (mut line, mut row) = (lines_before, done);
+        for p in &pieces {
+            starts.push((line, row));
+            line += p.lines;
+            row += p.xyz.len();
+        }
+        let first_chunk = done == 0;
+        let rendered: Vec<CliResult<String>> = pieces
+            .par_iter()
+            .zip(starts.par_iter())
+            .map(|(p, &(line, row))| self.render_piece(buf, p, line, row, first_chunk && row == 0))
+            .collect();
+        let rendered = rendered.into_iter().collect::<CliResult<Vec<String>>>()?;
+        Ok((rendered, line - lines_before, row - done))
+    }
+
     /// Parse the whole lines of `buf[range]` and integrate them, `values`
     /// holding [`BLOCK_ROWS`] rows at a time.  On a bad row the piece stops:
     /// its line number, counted only then, goes into the message.
@@ -929,6 +1049,41 @@ mod tests {
             for j in 1..=k {
                 let want = bytes[..j].iter().fold(0u64, |a, &b| a * 10 + u64::from(b - b'0'));
                 prop_assert_eq!(digits_value(word, j), want);
+            }
+        }
+
+        /// Rows whose cells mostly share one layout (the learnt-layout path),
+        /// with odd cells between, parse to the bits of `str::parse`.
+        #[test]
+        fn shared_layout_rows_equal_std_parse(
+            int in 0usize..5,
+            frac in 0usize..8,
+            seeds in proptest::collection::vec(any::<u64>(), 2..12),
+            odd in proptest::collection::vec("[-+ ]?[0-9]{0,9}(\\.[0-9]{0,9})?", 0..3),
+        ) {
+            let mut cells: Vec<String> = seeds
+                .iter()
+                .map(|s| {
+                    let digits = format!("{:016}", s % 10_000_000_000_000_000);
+                    format!("{}.{}", &digits[..int], &digits[8..8 + frac])
+                })
+                .collect();
+            for (k, o) in odd.iter().enumerate() {
+                let at = (k * 7) % cells.len();
+                cells[at] = o.clone();
+            }
+            let row = cells.join(",");
+            let mut got = vec![0.0; cells.len()];
+            if parse_plain_row(row.as_bytes(), b',', &mut got) {
+                for (c, g) in cells.iter().zip(&got) {
+                    let want: f64 = c.trim().parse().unwrap();
+                    prop_assert_eq!(g.to_bits(), want.to_bits(), "{} in {}", c, row);
+                }
+            } else {
+                prop_assert!(cells.iter().any(|c| {
+                    let digits = c.bytes().filter(u8::is_ascii_digit).count();
+                    digits == 0 || digits > 15 || c.contains("+ ") || c.contains("- ")
+                }), "{}", row);
             }
         }
 

@@ -176,7 +176,7 @@ pub fn run(a: ColorArgs) -> CliResult<()> {
         Format::Csv => {
             let mut out = output::csv_line(&csv_header(&fields));
             for c in &colours {
-                csv_record_into(&mut out, c, &fields, cs);
+                csv_record_into(&mut out, &c.name, c, &fields, cs);
             }
             out
         }
@@ -448,15 +448,22 @@ pub(super) fn csv_header(fields: &[Field]) -> Vec<String> {
     header
 }
 
-/// Append one spectrum's CSV record (and its line ending) to `out`.
-pub(super) fn csv_record_into(out: &mut String, c: &Colour, fields: &[Field], cs: &RgbColourspace) {
+/// Append one spectrum's CSV record (and its line ending) to `out`, named
+/// `name` (`c`'s own name, or one that `--rows` lends without allocating).
+pub(super) fn csv_record_into(
+    out: &mut String,
+    name: &str,
+    c: &Colour,
+    fields: &[Field],
+    cs: &RgbColourspace,
+) {
     let nums = |out: &mut String, v: &[f64]| {
         for &x in v {
             out.push(',');
             output::push_f64(out, x);
         }
     };
-    output::csv_cell_into(out, &c.name);
+    output::csv_cell_into(out, name);
     for f in fields {
         match f {
             Field::Xyz => nums(out, &c.xyz),

@@ -139,7 +139,11 @@ pub fn push_f64(out: &mut String, v: f64) {
     // rounds half to even and core's formatter does not: leave those
     // (integers among them), and inf/NaN, to core.
     let scaled = v * (1u64 << 26) as f64;
-    if !scaled.is_finite() || scaled.fract() == 0.0 {
+    // `scaled.fract() == 0.0` without a call to libm's trunc (the x86-64
+    // baseline has no rounding instruction): from 2^52 up every f64 is an
+    // integer, below it the round trip through i64 is exact iff it is one.
+    let integral = scaled.abs() >= 4_503_599_627_370_496.0 || (scaled as i64) as f64 == scaled;
+    if !scaled.is_finite() || integral {
         use std::fmt::Write;
         let _ = write!(out, "{v}");
         return;

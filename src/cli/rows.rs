@@ -11,6 +11,7 @@
 //! each piece into colours and text; the chunk is written in order before
 //! the next one is taken — memory stays constant whatever the number of rows.
 
+use std::borrow::Cow;
 use std::io::{BufRead, BufReader, IsTerminal};
 use std::ops::Range;
 use std::path::Path;
@@ -540,10 +541,10 @@ fn parse_row(
 }
 
 /// A name cell, its CSV quotes removed.
-fn unquote(cell: &str) -> String {
+fn unquote(cell: &str) -> Cow<'_, str> {
     match cell.strip_prefix('"').and_then(|c| c.strip_suffix('"')) {
-        Some(inner) => inner.replace("\"\"", "\""),
-        None => cell.to_owned(),
+        Some(inner) => Cow::Owned(inner.replace("\"\"", "\"")),
+        None => Cow::Borrowed(cell),
     }
 }
 
@@ -862,6 +863,9 @@ impl Job<'_> {
             cuts.push(cut);
         }
         cuts.push(buf.len());
+        if self.header.has_name && self.format == Format::Csv {
+            return self.chunk_fused(buf, &cuts, lines_before, scratch);
+        }
         let parsed: Vec<CliResult<Piece>> = cuts
             .par_windows(2)
             .zip(scratch.par_iter_mut())
@@ -882,10 +886,51 @@ impl Job<'_> {
         let rendered: Vec<CliResult<String>> = pieces
             .par_iter()
             .zip(starts.par_iter())
-            .map(|(p, &(line, row))| self.render_piece(buf, p, line, row, first_chunk && row == 0))
+            .map(|(p, &(line, row))| {
+                self.render_piece(buf, p, &|| line, row, first_chunk && row == 0)
+            })
             .collect();
         let rendered = rendered.into_iter().collect::<CliResult<Vec<String>>>()?;
         Ok((rendered, line - lines_before, row - done))
+    }
+
+    /// [`chunk`](Job::chunk) when no row needs anything of the pieces before
+    /// it (named rows, CSV: no running index, no leading separator): each
+    /// task parses, integrates and renders its piece in one go, with no
+    /// barrier between.  A piece's line numbers, needed only for a message,
+    /// are counted then.  Messages keep their order: the chunk's first bad
+    /// row, else its first bad colour.
+    fn chunk_fused(
+        &self,
+        buf: &[u8],
+        cuts: &[usize],
+        lines_before: usize,
+        scratch: &mut [Vec<f64>],
+    ) -> CliResult<(Vec<String>, usize, usize)> {
+        type Rendered = CliResult<(String, usize, usize)>;
+        let results: Vec<CliResult<Rendered>> = cuts
+            .par_windows(2)
+            .zip(scratch.par_iter_mut())
+            .map(|(w, values)| {
+                let piece = self.parse_piece(buf, w[0]..w[1], lines_before, values)?;
+                let base = || lines_before + memchr::memchr_iter(b'\n', &buf[..w[0]]).count();
+                Ok(self
+                    .render_piece(buf, &piece, &base, 0, false)
+                    .map(|text| (text, piece.lines, piece.xyz.len())))
+            })
+            .collect();
+        let pieces = results.into_iter().collect::<CliResult<Vec<Rendered>>>()?;
+        let pieces = pieces.into_iter().collect::<CliResult<Vec<_>>>()?;
+        let (mut lines, mut rows) = (0, 0);
+        let texts = pieces
+            .into_iter()
+            .map(|(text, l, r)| {
+                lines += l;
+                rows += r;
+                text
+            })
+            .collect();
+        Ok((texts, lines, rows))
     }
 
     /// Parse the whole lines of `buf[range]` and integrate them, `values`
@@ -969,7 +1014,7 @@ impl Job<'_> {
         &self,
         buf: &[u8],
         piece: &Piece,
-        line_base: usize,
+        line_base: &dyn Fn() -> usize,
         row_base: usize,
         first: bool,
     ) -> CliResult<String> {
@@ -978,14 +1023,15 @@ impl Job<'_> {
         let needs = Needs::of(self.fields);
         let mut out = String::with_capacity(piece.xyz.len() * 160);
         for (i, ((local, name), xyz)) in piece.rows.iter().zip(&piece.xyz).enumerate() {
-            let line = line_base + local;
+            let line = || line_base() + local;
             let raw = xyz.to_array();
             if raw.iter().any(|v| !v.is_finite()) {
                 let e = Error::Overflow {
                     operation: "the tristimulus sum",
                 };
                 return Err(CliError::data(format!(
-                    "{source}:{line}: {e}; expected spectral values of moderate size"
+                    "{source}:{}: {e}; expected spectral values of moderate size",
+                    line()
                 )));
             }
             let (report, rel) = if setup.reflectance.is_some() {
@@ -998,8 +1044,9 @@ impl Job<'_> {
                         value: y,
                     };
                     return Err(CliError::data(format!(
-                        "{source}:{line}: {e}; expected an emission spectrum with Y > 0 \
-                         (or use --reflectance)"
+                        "{source}:{}: {e}; expected an emission spectrum with Y > 0 \
+                         (or use --reflectance)",
+                        line()
                     )));
                 }
                 let rel = [raw[0] / y * 100.0, 100.0, raw[2] / y * 100.0];
@@ -1008,15 +1055,22 @@ impl Job<'_> {
             let name = if self.header.has_name {
                 unquote(std::str::from_utf8(&buf[name.clone()]).unwrap_or_default())
             } else {
-                format!("{}[{}]", self.stem, row_base + i)
+                Cow::Owned(format!("{}[{}]", self.stem, row_base + i))
             };
-            let c = color::derive(setup, name, report, rel, self.white, needs);
+            // CSV takes the name as it is; the other formats read it from
+            // the colour.
+            let owned = if self.format == Format::Csv {
+                String::new()
+            } else {
+                name.clone().into_owned()
+            };
+            let c = color::derive(setup, owned, report, rel, self.white, needs);
             match self.format {
                 Format::Json => {
                     out.push_str(if first && i == 0 { "  " } else { ",\n  " });
                     out.push_str(&color::json_object(&c, self.fields, cs));
                 }
-                Format::Csv => color::csv_record_into(&mut out, &c, self.fields, cs),
+                Format::Csv => color::csv_record_into(&mut out, &name, &c, self.fields, cs),
                 Format::Table => {
                     if !(first && i == 0) {
                         out.push('\n');

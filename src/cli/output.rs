@@ -152,7 +152,7 @@ pub fn push_f64(out: &mut String, v: f64) {
     let text = buffer.format_finite(v);
     // Without an exponent (1e-5 <= |v| < 1e16) ryu's text, non-integral
     // here, is already `Display`'s: the same shortest digits, plainly laid.
-    if !text.contains('e') {
+    if !text.bytes().any(|b| b == b'e') {
         out.push_str(text);
         return;
     }

@@ -307,10 +307,11 @@ impl Shape {
         })
     }
 
-    /// The value of `word`'s first bytes if they have this layout (the byte
-    /// after them is the caller's to check).
+    /// The digits of `word`'s first bytes as an integer (divided by
+    /// `scale` it is the value) if they have this layout (the byte after
+    /// them is the caller's to check).
     #[inline]
-    fn value(&self, word: u64) -> Option<f64> {
+    fn digits(&self, word: u64) -> Option<f64> {
         let y = word ^ 0x3030_3030_3030_3030;
         // Per byte, exactly: a digit's `y` is 0..=9, i.e. a clear high
         // nibble and a low nibble that 6 does not carry out of.
@@ -323,7 +324,7 @@ impl Shape {
         // The digits without the dot, in the low `width - 1` bytes.
         let packed = (y & self.low) | ((y >> 8) & !self.low);
         let mantissa = combine_digits(packed, self.width - 1);
-        Some((mantissa as i64) as f64 / self.scale)
+        Some((mantissa as i64) as f64)
     }
 }
 
@@ -360,27 +361,44 @@ fn fast_f64(s: &[u8]) -> Option<f64> {
     Some(if negative { -v } else { v })
 }
 
+/// `values[i] /= by[i]`, compiled for AVX-512, AVX2 and the baseline and
+/// chosen at run time (multiversion): each quotient correctly rounded, as
+/// one at a time, several to an instruction.
+#[multiversion::multiversion(targets("x86_64+avx512f+avx512vl", "x86_64+avx2+avx"))]
+fn divide(values: &mut [f64], by: &[f64]) {
+    for (v, d) in values.iter_mut().zip(by) {
+        *v /= *d;
+    }
+}
+
 /// The whole row of numbers in one pass, every cell a plain decimal (see
 /// [`fast_f64`]) with exactly `values.len()` cells; false sends the row to
-/// the general parser (which also reports what is wrong).
+/// the general parser (which also reports what is wrong).  Each cell's
+/// digits go to `values` and its power of ten to `by` (scratch of the same
+/// length); one [`divide`] at the end gives the values: the divisions, the
+/// slowest step one by one, then run several to an instruction.
 #[inline]
-fn parse_plain_row(bytes: &[u8], delimiter: u8, values: &mut [f64]) -> bool {
+fn parse_plain_row(bytes: &[u8], delimiter: u8, values: &mut [f64], by: &mut [f64]) -> bool {
+    if by.len() != values.len() {
+        return false;
+    }
     let n = bytes.len();
     let mut pos = 0;
     let blank = |b: u8| b == b' ' || (b == b'\t' && delimiter != b'\t');
     let last = values.len().wrapping_sub(1);
     let mut shape: Option<Shape> = None;
-    for (j, slot) in values.iter_mut().enumerate() {
+    for (j, (slot, div)) in values.iter_mut().zip(by.iter_mut()).enumerate() {
         // The previous cell's layout, then a delimiter: this cell is done.
         if let Some(s) = shape
             && pos + 8 < n
             && j != last
             && bytes[pos + s.width] == delimiter
-            && let Some(v) = s.value(u64::from_le_bytes(
+            && let Some(m) = s.digits(u64::from_le_bytes(
                 bytes[pos..pos + 8].try_into().unwrap_or([0; 8]),
             ))
         {
-            *slot = v;
+            *slot = m;
+            *div = s.scale;
             pos += s.width + 1;
             continue;
         }
@@ -437,9 +455,10 @@ fn parse_plain_row(bytes: &[u8], delimiter: u8, values: &mut [f64]) -> bool {
             return false;
         }
         // Below 2^53 the signed conversion is exact (and cheaper than the
-        // unsigned one without AVX-512).
-        let v = (mantissa as i64) as f64 / POW10[decimals];
-        *slot = if negative { -v } else { v };
+        // unsigned one without AVX-512); −m / 10^d is −(m / 10^d) exactly.
+        let m = (mantissa as i64) as f64;
+        *slot = if negative { -m } else { m };
+        *div = POW10[decimals];
         // A bare `DDD.DDDD` cell: its layout is tried on the next one.
         shape = if dotted && int_start == cell_start {
             Shape::new(digits - decimals, decimals)
@@ -450,7 +469,11 @@ fn parse_plain_row(bytes: &[u8], delimiter: u8, values: &mut [f64]) -> bool {
             pos += 1;
         }
         if j == last {
-            return pos == n;
+            if pos != n {
+                return false;
+            }
+            divide(values, by);
+            return true;
         }
         if pos >= n || bytes[pos] != delimiter {
             return false;
@@ -469,6 +492,7 @@ fn parse_row(
     line: usize,
     range: Range<usize>,
     values: &mut [f64],
+    by: &mut [f64],
 ) -> CliResult<Range<usize>> {
     let bytes = &buf[range.clone()];
     let delimiter = header.delimiter as u8;
@@ -500,7 +524,7 @@ fn parse_row(
     } else {
         Some(bytes)
     };
-    if rest.is_some_and(|r| parse_plain_row(r, delimiter, values)) {
+    if rest.is_some_and(|r| parse_plain_row(r, delimiter, values, by)) {
         return Ok(name);
     }
     let mut filled = 0;
@@ -950,6 +974,7 @@ impl Job<'_> {
             xyz: Vec::new(),
         };
         let mut block = 0;
+        let mut by = vec![0.0; bands];
         let mut start = range.start;
         while start < range.end {
             let stop =
@@ -962,7 +987,16 @@ impl Job<'_> {
             let content = buf[start..end].trim_ascii();
             if !content.is_empty() && !content.starts_with(b"#") {
                 let slot = &mut values[block * bands..(block + 1) * bands];
-                match parse_row(self.source, self.header, buf, piece.lines, start..end, slot) {
+                let line = piece.lines;
+                match parse_row(
+                    self.source,
+                    self.header,
+                    buf,
+                    line,
+                    start..end,
+                    slot,
+                    &mut by,
+                ) {
                     Ok(name) => piece.rows.push((piece.lines, name)),
                     Err(_) => {
                         let line = lines_before
@@ -975,6 +1009,7 @@ impl Job<'_> {
                             line,
                             start..end,
                             slot,
+                            &mut by,
                         )
                         .err()
                         .unwrap_or_else(|| {
@@ -1128,7 +1163,7 @@ mod tests {
             }
             let row = cells.join(",");
             let mut got = vec![0.0; cells.len()];
-            if parse_plain_row(row.as_bytes(), b',', &mut got) {
+            if parse_plain_row(row.as_bytes(), b',', &mut got, &mut vec![0.0; cells.len()]) {
                 for (c, g) in cells.iter().zip(&got) {
                     let want: f64 = c.trim().parse().unwrap();
                     prop_assert_eq!(g.to_bits(), want.to_bits(), "{} in {}", c, row);
@@ -1150,7 +1185,7 @@ mod tests {
         ) {
             let row = cells.iter().map(|c| format!("{pad}{c}")).collect::<Vec<_>>().join(",");
             let mut got = vec![0.0; cells.len()];
-            if parse_plain_row(row.as_bytes(), b',', &mut got) {
+            if parse_plain_row(row.as_bytes(), b',', &mut got, &mut vec![0.0; cells.len()]) {
                 for (c, g) in cells.iter().zip(&got) {
                     let want: f64 = c.parse().unwrap();
                     prop_assert_eq!(g.to_bits(), want.to_bits(), "{} in {}", c, row);
@@ -1168,9 +1203,14 @@ mod tests {
     #[test]
     fn plain_rows() {
         let mut v = [0.0; 3];
-        assert!(parse_plain_row(b"0.5, -1.25 ,3", b',', &mut v));
+        assert!(parse_plain_row(
+            b"0.5, -1.25 ,3",
+            b',',
+            &mut v,
+            &mut [0.0; 3]
+        ));
         assert_eq!(v, [0.5, -1.25, 3.0]);
-        assert!(parse_plain_row(b"1\t2\t3", b'\t', &mut v));
+        assert!(parse_plain_row(b"1\t2\t3", b'\t', &mut v, &mut [0.0; 3]));
         assert_eq!(v, [1.0, 2.0, 3.0]);
         for bad in [
             &b"1,2"[..],
@@ -1181,7 +1221,10 @@ mod tests {
             b"1e2,2,3",
             b"1;2;3",
         ] {
-            assert!(!parse_plain_row(bad, b',', &mut v), "{bad:?}");
+            assert!(
+                !parse_plain_row(bad, b',', &mut v, &mut [0.0; 3]),
+                "{bad:?}"
+            );
         }
     }
 
@@ -1209,7 +1252,10 @@ mod tests {
                 "{s}"
             );
             let mut v = [0.0];
-            assert!(parse_plain_row(s.as_bytes(), b',', &mut v), "{s}");
+            assert!(
+                parse_plain_row(s.as_bytes(), b',', &mut v, &mut [0.0]),
+                "{s}"
+            );
             assert_eq!(v[0].to_bits(), want.to_bits(), "{s}");
         }
         for s in ["0.375522", "1", "3.", ".5", "+2.25", "-0", "100"] {

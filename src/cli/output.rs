@@ -93,6 +93,19 @@ impl Sink {
         }
     }
 
+    /// To a file: flush and sync what is written so far, so that the disk
+    /// writes overlap the work still to come and the final sync in
+    /// [`finish`](Sink::finish) has little left to wait for.  Stdout: nothing.
+    pub fn sync_data(&mut self) -> CliResult<()> {
+        match &mut self.kind {
+            SinkKind::Stdout(_) => Ok(()),
+            SinkKind::File { writer, path } => writer
+                .flush()
+                .and_then(|()| writer.get_ref().as_file().sync_data())
+                .map_err(|e| file_error(path, &e)),
+        }
+    }
+
     /// Flush stdout, or sync the temporary file and rename it over the target.
     pub fn finish(self) -> CliResult<()> {
         match self.kind {
@@ -126,13 +139,24 @@ pub fn push_f64(out: &mut String, v: f64) {
     // rounds half to even and core's formatter does not: leave those
     // (integers among them), and inf/NaN, to core.
     let scaled = v * (1u64 << 26) as f64;
-    if !scaled.is_finite() || scaled.fract() == 0.0 {
+    // `scaled.fract() == 0.0` without a call to libm's trunc (the x86-64
+    // baseline has no rounding instruction): from 2^52 up every f64 is an
+    // integer, below it the round trip through i64 is exact iff it is one.
+    let integral = scaled.abs() >= 4_503_599_627_370_496.0 || (scaled as i64) as f64 == scaled;
+    if !scaled.is_finite() || integral {
         use std::fmt::Write;
         let _ = write!(out, "{v}");
         return;
     }
     let mut buffer = ryu::Buffer::new();
-    let s = buffer.format_finite(v).as_bytes();
+    let text = buffer.format_finite(v);
+    // Without an exponent (1e-5 <= |v| < 1e16) ryu's text, non-integral
+    // here, is already `Display`'s: the same shortest digits, plainly laid.
+    if !text.bytes().any(|b| b == b'e') {
+        out.push_str(text);
+        return;
+    }
+    let s = text.as_bytes();
     let (negative, s) = match s.split_first() {
         Some((b'-', rest)) => (true, rest),
         _ => (false, s),

@@ -3,12 +3,15 @@
 //! A header row of wavelengths (its first cell may name a name column:
 //! `name,380,385,…`), then one spectrum per row; `#` comments and blank lines
 //! skipped; `,`, `;` or tab delimited (the header's delimiter holds for the
-//! whole file).  The file is read [`CHUNK_BYTES`] at a time (whole lines):
-//! each chunk is split into lines and parsed in parallel into one row-major buffer, integrated with one
-//! [`XyzWeights`] prepared from the header (rayon), turned into colours and
-//! rendered in parallel, and written in order before the next chunk is read —
-//! memory stays constant whatever the number of rows.
+//! whole file).  The file is read [`CHUNK_BYTES`] at a time (whole lines) by
+//! a reader thread; each chunk is cut at line ends into [`PIECES`] pieces,
+//! and one rayon task per piece parses its lines (memchr for line ends, an
+//! eight-bytes-at-a-time decimal parser) and integrates them with one
+//! [`XyzWeights`] prepared from the header; a second parallel pass turns
+//! each piece into colours and text; the chunk is written in order before
+//! the next one is taken — memory stays constant whatever the number of rows.
 
+use std::borrow::Cow;
 use std::io::{BufRead, BufReader, IsTerminal};
 use std::ops::Range;
 use std::path::Path;
@@ -25,8 +28,6 @@ use super::{CliError, CliResult, Field, Format};
 
 /// Inputs above either size get a progress bar (when stderr is a terminal).
 const LARGE_ROWS: u64 = 10_000;
-/// Rows rendered to text per parallel task.
-const RENDER_BLOCK: usize = 256;
 const LARGE_BYTES: u64 = 10 << 20;
 
 const LAYOUT: &str = "expected a header row of wavelengths in nm (optionally after a name \
@@ -49,45 +50,19 @@ impl Header {
 /// Raw input read ahead by the reader thread: whole lines (the last one may
 /// lack its line ending only at the end of the input).
 struct Chunk {
+    /// The chunk is `buf[..len]`.
     buf: Vec<u8>,
+    len: usize,
     /// Bytes of the input read so far.
     bytes: u64,
 }
 
-/// A data line: its number and its range in the chunk's buffer.
-type Span = (usize, Range<usize>);
-
 /// Bytes of input handed over at a time (more when a line is longer).
 const CHUNK_BYTES: usize = 4 << 20;
-/// Pieces a chunk is split into for finding its lines in parallel.
+/// Room read past a chunk's end to finish its last line, at least.
+const SLACK: usize = 64 << 10;
+/// Pieces a chunk is split into for parsing and rendering in parallel.
 const PIECES: usize = 32;
-
-/// The data lines of `buf[range]` (whole lines): line numbers counted from
-/// 1 at its start, ranges in `buf` without line endings; comments and
-/// blank lines skipped.  Returns the number of lines seen.
-fn split_lines(buf: &[u8], range: Range<usize>, spans: &mut Vec<(usize, Range<usize>)>) -> usize {
-    let mut line = 0;
-    let mut start = range.start;
-    while start < range.end {
-        let stop = memchr_nl(&buf[start..range.end]).map_or(range.end, |i| start + i);
-        line += 1;
-        let mut end = stop;
-        while end > start && buf[end - 1] == b'\r' {
-            end -= 1;
-        }
-        let content = buf[start..end].trim_ascii();
-        if !content.is_empty() && !content.starts_with(b"#") {
-            spans.push((line, start..end));
-        }
-        start = stop + 1;
-    }
-    line
-}
-
-#[inline]
-fn memchr_nl(bytes: &[u8]) -> Option<usize> {
-    bytes.iter().position(|&b| b == b'\n')
-}
 
 /// Lines of the input, comments and blank lines skipped, appended to a
 /// caller's buffer.
@@ -253,6 +228,106 @@ const POW10: [f64; 23] = [
     1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
 ];
 
+/// 10^k for the up to eight digits [`digits_value`] reads at once.
+const POW10_U64: [u64; 9] = [
+    1,
+    10,
+    100,
+    1_000,
+    10_000,
+    100_000,
+    1_000_000,
+    10_000_000,
+    100_000_000,
+];
+
+/// How many of the eight bytes of `word` (little-endian: the first byte is
+/// the lowest) are ASCII digits before the first that is not.  Per byte,
+/// `b − '0'` has its top bit set when `b < '0'`, and `b − '0' + 0x76` when
+/// `b > '9'`; below the first non-digit no byte borrows or carries, so the
+/// lowest flagged byte is exact (bytes above it may be garbage: ignored).
+#[inline]
+fn leading_digits(word: u64) -> usize {
+    let d = word.wrapping_sub(0x3030_3030_3030_3030);
+    let flags = (d | d.wrapping_add(0x7676_7676_7676_7676)) & 0x8080_8080_8080_8080;
+    (flags.trailing_zeros() / 8) as usize
+}
+
+/// The value of the first `k` (1..=8) bytes of `word`, ASCII digits: moved
+/// to the top so that they read as an eight-digit number with leading
+/// zeros, then combined in pairs, quads and halves by three multiplications
+/// (the SWAR method of simdjson and fast_float).
+#[inline]
+fn digits_value(word: u64, k: usize) -> u64 {
+    combine_digits(word.wrapping_sub(0x3030_3030_3030_3030), k)
+}
+
+/// [`digits_value`] of digit values (0..=9 per byte) rather than ASCII.
+#[inline]
+fn combine_digits(d: u64, k: usize) -> u64 {
+    let v = d << (8 * (8 - k));
+    let v = v.wrapping_mul(10).wrapping_add(v >> 8);
+    let lo = (v & 0x0000_00ff_0000_00ff).wrapping_mul(100 + (1_000_000 << 32));
+    let hi = ((v >> 16) & 0x0000_00ff_0000_00ff).wrapping_mul(1 + (10_000 << 32));
+    lo.wrapping_add(hi) >> 32
+}
+
+/// The layout of a cell `DDD.DDDD` (no sign or blanks) of at most eight
+/// bytes, learnt from one cell and tried first on the next: columns of a
+/// file tend to share it, and checking a known layout takes a few word
+/// operations and one predictable branch, where finding it takes a chain
+/// of dependent steps per cell.
+#[derive(Clone, Copy)]
+struct Shape {
+    /// Bytes of the cell (digits and dot).
+    width: usize,
+    /// Integer digits (the dot's index).
+    int: usize,
+    /// 0xff over the cell's digit bytes.
+    digits: u64,
+    /// 0xff over the integer digits' bytes.
+    low: u64,
+    /// 10^fraction digits.
+    scale: f64,
+}
+
+impl Shape {
+    fn new(int: usize, frac: usize) -> Option<Shape> {
+        let width = int + 1 + frac;
+        if !(2..=8).contains(&width) {
+            return None;
+        }
+        let bytes = |k: usize| if k == 0 { 0 } else { u64::MAX >> (64 - 8 * k) };
+        Some(Shape {
+            width,
+            int,
+            digits: bytes(width) & !(0xff << (8 * int)),
+            low: bytes(int),
+            scale: POW10[frac],
+        })
+    }
+
+    /// The digits of `word`'s first bytes as an integer (divided by
+    /// `scale` it is the value) if they have this layout (the byte after
+    /// them is the caller's to check).
+    #[inline]
+    fn digits(&self, word: u64) -> Option<f64> {
+        let y = word ^ 0x3030_3030_3030_3030;
+        // Per byte, exactly: a digit's `y` is 0..=9, i.e. a clear high
+        // nibble and a low nibble that 6 does not carry out of.
+        let bad = (y & 0xf0f0_f0f0_f0f0_f0f0)
+            | ((y & 0x0f0f_0f0f_0f0f_0f0f).wrapping_add(0x0606_0606_0606_0606)
+                & 0x1010_1010_1010_1010);
+        if bad & self.digits != 0 || (word >> (8 * self.int)) as u8 != b'.' {
+            return None;
+        }
+        // The digits without the dot, in the low `width - 1` bytes.
+        let packed = (y & self.low) | ((y >> 8) & !self.low);
+        let mantissa = combine_digits(packed, self.width - 1);
+        Some((mantissa as i64) as f64)
+    }
+}
+
 /// Plain decimals (`-0.375522`, `12`, `3.`) with at most 15 digits: the
 /// digits as an exact integer over an exact power of ten, one correctly
 /// rounded division — the same f64 `str::parse` gives (Clinger's fast path).
@@ -286,16 +361,48 @@ fn fast_f64(s: &[u8]) -> Option<f64> {
     Some(if negative { -v } else { v })
 }
 
+/// `values[i] /= by[i]`, compiled for AVX-512, AVX2 and the baseline and
+/// chosen at run time (multiversion): each quotient correctly rounded, as
+/// one at a time, several to an instruction.
+#[multiversion::multiversion(targets("x86_64+avx512f+avx512vl", "x86_64+avx2+avx"))]
+fn divide(values: &mut [f64], by: &[f64]) {
+    for (v, d) in values.iter_mut().zip(by) {
+        *v /= *d;
+    }
+}
+
 /// The whole row of numbers in one pass, every cell a plain decimal (see
 /// [`fast_f64`]) with exactly `values.len()` cells; false sends the row to
-/// the general parser (which also reports what is wrong).
+/// the general parser (which also reports what is wrong).  Each cell's
+/// digits go to `values` and its power of ten to `by` (scratch of the same
+/// length); one [`divide`] at the end gives the values: the divisions, the
+/// slowest step one by one, then run several to an instruction.
 #[inline]
-fn parse_plain_row(bytes: &[u8], delimiter: u8, values: &mut [f64]) -> bool {
+fn parse_plain_row(bytes: &[u8], delimiter: u8, values: &mut [f64], by: &mut [f64]) -> bool {
+    if by.len() != values.len() {
+        return false;
+    }
     let n = bytes.len();
     let mut pos = 0;
     let blank = |b: u8| b == b' ' || (b == b'\t' && delimiter != b'\t');
     let last = values.len().wrapping_sub(1);
-    for (j, slot) in values.iter_mut().enumerate() {
+    let mut shape: Option<Shape> = None;
+    for (j, (slot, div)) in values.iter_mut().zip(by.iter_mut()).enumerate() {
+        // The previous cell's layout, then a delimiter: this cell is done.
+        if let Some(s) = shape
+            && pos + 8 < n
+            && j != last
+            && bytes[pos + s.width] == delimiter
+            && let Some(m) = s.digits(u64::from_le_bytes(
+                bytes[pos..pos + 8].try_into().unwrap_or([0; 8]),
+            ))
+        {
+            *slot = m;
+            *div = s.scale;
+            pos += s.width + 1;
+            continue;
+        }
+        let cell_start = pos;
         while pos < n && blank(bytes[pos]) {
             pos += 1;
         }
@@ -306,16 +413,38 @@ fn parse_plain_row(bytes: &[u8], delimiter: u8, values: &mut [f64]) -> bool {
         let mut mantissa: u64 = 0;
         let int_start = pos;
         while pos < n && bytes[pos].is_ascii_digit() {
-            mantissa = mantissa * 10 + u64::from(bytes[pos] - b'0');
+            mantissa = mantissa
+                .wrapping_mul(10)
+                .wrapping_add(u64::from(bytes[pos] - b'0'));
             pos += 1;
         }
         let mut digits = pos - int_start;
         let mut decimals = 0;
-        if pos < n && bytes[pos] == b'.' {
+        let dotted = pos < n && bytes[pos] == b'.';
+        if dotted {
             pos += 1;
             let frac_start = pos;
+            // Eight bytes at a time while eight remain (`0.375522,` takes
+            // one step), then byte by byte; overflow wraps, and more than 15
+            // digits go to the general parser below anyway.
+            while pos + 8 <= n {
+                let word = u64::from_le_bytes(bytes[pos..pos + 8].try_into().unwrap_or([0; 8]));
+                let k = leading_digits(word);
+                if k == 0 {
+                    break;
+                }
+                mantissa = mantissa
+                    .wrapping_mul(POW10_U64[k])
+                    .wrapping_add(digits_value(word, k));
+                pos += k;
+                if k < 8 {
+                    break;
+                }
+            }
             while pos < n && bytes[pos].is_ascii_digit() {
-                mantissa = mantissa * 10 + u64::from(bytes[pos] - b'0');
+                mantissa = mantissa
+                    .wrapping_mul(10)
+                    .wrapping_add(u64::from(bytes[pos] - b'0'));
                 pos += 1;
             }
             decimals = pos - frac_start;
@@ -325,13 +454,26 @@ fn parse_plain_row(bytes: &[u8], delimiter: u8, values: &mut [f64]) -> bool {
         if digits == 0 || digits > 15 {
             return false;
         }
-        let v = mantissa as f64 / POW10[decimals];
-        *slot = if negative { -v } else { v };
+        // Below 2^53 the signed conversion is exact (and cheaper than the
+        // unsigned one without AVX-512); −m / 10^d is −(m / 10^d) exactly.
+        let m = (mantissa as i64) as f64;
+        *slot = if negative { -m } else { m };
+        *div = POW10[decimals];
+        // A bare `DDD.DDDD` cell: its layout is tried on the next one.
+        shape = if dotted && int_start == cell_start {
+            Shape::new(digits - decimals, decimals)
+        } else {
+            None
+        };
         while pos < n && blank(bytes[pos]) {
             pos += 1;
         }
         if j == last {
-            return pos == n;
+            if pos != n {
+                return false;
+            }
+            divide(values, by);
+            return true;
         }
         if pos >= n || bytes[pos] != delimiter {
             return false;
@@ -350,6 +492,7 @@ fn parse_row(
     line: usize,
     range: Range<usize>,
     values: &mut [f64],
+    by: &mut [f64],
 ) -> CliResult<Range<usize>> {
     let bytes = &buf[range.clone()];
     let delimiter = header.delimiter as u8;
@@ -381,7 +524,7 @@ fn parse_row(
     } else {
         Some(bytes)
     };
-    if rest.is_some_and(|r| parse_plain_row(r, delimiter, values)) {
+    if rest.is_some_and(|r| parse_plain_row(r, delimiter, values, by)) {
         return Ok(name);
     }
     let mut filled = 0;
@@ -422,10 +565,10 @@ fn parse_row(
 }
 
 /// A name cell, its CSV quotes removed.
-fn unquote(cell: &str) -> String {
+fn unquote(cell: &str) -> Cow<'_, str> {
     match cell.strip_prefix('"').and_then(|c| c.strip_suffix('"')) {
-        Some(inner) => inner.replace("\"\"", "\""),
-        None => cell.to_owned(),
+        Some(inner) => Cow::Owned(inner.replace("\"\"", "\"")),
+        None => Cow::Borrowed(cell),
     }
 }
 
@@ -535,215 +678,91 @@ pub fn run(
         .and_then(|s| s.to_str())
         .unwrap_or(&source)
         .to_owned();
-    let needs = Needs::of(fields);
-    let cs = setup.colourspace;
+
+    let white = color::White::new(setup, prepared.white);
+    let job = Job {
+        source: &source,
+        header: &header,
+        weights: &prepared.weights,
+        setup,
+        white: &white,
+        fields,
+        format,
+        swatch,
+        stem: &stem,
+    };
 
     let mut sink = Sink::open(output)?;
     let mut progress = Progress::new(size);
     progress.update(0, 0);
-    let mut values = Vec::new();
-    let mut xyz = Vec::new();
     let mut done = 0usize;
     // Lines before the current chunk (the header's included).
     let mut lines_before = lines.line;
-    let mut spans: Vec<Span> = Vec::new();
+    // One values buffer per piece, kept over chunks (no per-chunk allocation).
+    let mut scratch: Vec<Vec<f64>> = (0..PIECES).map(|_| vec![0.0; BLOCK_ROWS * bands]).collect();
     // A reader thread fills the next chunk while this one is computed; at
     // most three chunks exist at once (filling, queued, in work).
     let (tx, rx) = std::sync::mpsc::sync_channel::<std::io::Result<Chunk>>(1);
     let (recycle, recycled) = std::sync::mpsc::channel::<Chunk>();
-    let mut reader_lines = lines;
-    let reader = std::thread::spawn(move || {
-        let lines = &mut reader_lines;
-        let mut carry: Vec<u8> = Vec::new();
-        loop {
-            let mut chunk = recycled.try_recv().unwrap_or_else(|_| Chunk {
-                buf: Vec::with_capacity(CHUNK_BYTES + (64 << 10)),
-                bytes: 0,
-            });
-            chunk.buf.clear();
-            chunk.buf.append(&mut carry);
-            let filled = (|| -> std::io::Result<bool> {
-                loop {
-                    let len = chunk.buf.len();
-                    let want = CHUNK_BYTES.max(len + (64 << 10));
-                    chunk.buf.resize(want, 0);
-                    let n = loop {
-                        match std::io::Read::read(&mut lines.reader, &mut chunk.buf[len..]) {
-                            Ok(n) => break n,
-                            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
-                            Err(e) => {
-                                chunk.buf.truncate(len);
-                                return Err(e);
-                            }
-                        }
-                    };
-                    chunk.buf.truncate(len + n);
-                    lines.bytes += n as u64;
-                    if n == 0 {
-                        return Ok(true);
-                    }
-                    if chunk.buf.len() >= CHUNK_BYTES
-                        && let Some(p) = chunk.buf.iter().rposition(|&b| b == b'\n')
-                    {
-                        carry.extend_from_slice(&chunk.buf[p + 1..]);
-                        chunk.buf.truncate(p + 1);
-                        return Ok(false);
-                    }
-                }
-            })();
-            chunk.bytes = lines.bytes;
-            let (sent, last) = match filled {
-                Ok(eof) => {
-                    let last = eof && chunk.buf.is_empty();
-                    (tx.send(Ok(chunk)), last)
-                }
-                Err(e) => (tx.send(Err(e)), true),
-            };
-            if sent.is_err() || last {
-                return;
-            }
-        }
-    });
-    for chunk in rx.iter() {
-        let chunk = chunk.map_err(|e| {
-            CliError::data(format!("{source}:{}: cannot read: {e}", lines_before + 1))
-        })?;
-        if chunk.buf.is_empty() {
-            break;
-        }
-        // The chunk's lines, found in parallel pieces cut at line ends.
-        let buf = &chunk.buf;
-        let mut cuts = vec![0usize];
-        for k in 1..PIECES {
-            let at = (buf.len() * k / PIECES).max(*cuts.last().unwrap_or(&0));
-            let cut = buf[at..]
-                .iter()
-                .position(|&b| b == b'\n')
-                .map_or(buf.len(), |i| at + i + 1);
-            cuts.push(cut);
-        }
-        cuts.push(buf.len());
-        let pieces: Vec<(usize, Vec<Span>)> = cuts
-            .par_windows(2)
-            .map(|w| {
-                let mut s = Vec::new();
-                let n = split_lines(buf, w[0]..w[1], &mut s);
-                (n, s)
-            })
-            .collect();
-        spans.clear();
-        for (n, piece) in pieces {
-            spans.extend(piece.into_iter().map(|(l, r)| (lines_before + l, r)));
-            lines_before += n;
-        }
-        if spans.is_empty() {
-            let _ = recycle.send(chunk);
-            continue;
-        }
-        let spans = &spans;
-        let n = spans.len();
-        if values.len() < n * bands {
-            values.resize(n * bands, 0.0);
-            xyz.resize(n, Xyz::default());
-        }
-        let parsed: Vec<CliResult<Range<usize>>> = values[..n * bands]
-            .par_chunks_mut(bands)
-            .zip(spans.par_iter())
-            .map(|(v, (line, r))| parse_row(&source, &header, buf, *line, r.clone(), v))
-            .collect();
-        let names = parsed.into_iter().collect::<CliResult<Vec<_>>>()?;
-        prepared
-            .weights
-            .apply_batch_into(&values[..n * bands], &mut xyz[..n])
-            .map_err(|e| CliError::data(format!("{source}: {e}")))?;
-        let first_chunk = done == 0;
-        let colour_of = |i: usize| -> CliResult<color::Colour> {
-            let line = spans[i].0;
-            let raw = xyz[i].to_array();
-            if raw.iter().any(|v| !v.is_finite()) {
-                let e = Error::Overflow {
-                    operation: "the tristimulus sum",
-                };
-                return Err(CliError::data(format!(
-                    "{source}:{line}: {e}; expected spectral values of moderate size"
-                )));
-            }
-            let (report, rel) = if setup.reflectance.is_some() {
-                (raw, raw)
-            } else {
-                let y = raw[1];
-                if y.is_nan() || y <= 0.0 {
-                    let e = Error::ZeroNormalisation {
-                        what: "the source's luminance Y",
-                        value: y,
-                    };
-                    return Err(CliError::data(format!(
-                        "{source}:{line}: {e}; expected an emission spectrum with Y > 0 \
-                         (or use --reflectance)"
-                    )));
-                }
-                let rel = [raw[0] / y * 100.0, 100.0, raw[2] / y * 100.0];
-                (if setup.absolute { raw } else { rel }, rel)
-            };
-            let name = if header.has_name {
-                unquote(std::str::from_utf8(&buf[names[i].clone()]).unwrap_or_default())
-            } else {
-                format!("{stem}[{}]", done + i)
-            };
-            Ok(color::derive(
-                setup,
-                name,
-                report,
-                rel,
-                prepared.white,
-                needs,
-            ))
-        };
-        // Blocks of rows rendered in parallel, each into one string.
-        let rendered: Vec<CliResult<String>> = (0..n.div_ceil(RENDER_BLOCK))
-            .into_par_iter()
-            .map(|b| {
-                let mut out = String::with_capacity(RENDER_BLOCK * 160);
-                for i in b * RENDER_BLOCK..n.min((b + 1) * RENDER_BLOCK) {
-                    let c = colour_of(i)?;
-                    let first = first_chunk && i == 0;
-                    match format {
-                        Format::Json => {
-                            out.push_str(if first { "  " } else { ",\n  " });
-                            out.push_str(&color::json_object(&c, fields, cs));
-                        }
-                        Format::Csv => color::csv_record_into(&mut out, &c, fields, cs),
-                        Format::Table => {
-                            if !first {
-                                out.push('\n');
-                            }
-                            color::table_entry(&mut out, &c, fields, cs, swatch);
-                        }
-                    }
-                }
-                Ok(out)
-            })
-            .collect();
-        // Errors of this chunk come before any of its output: in a file the
-        // temporary is dropped; on stdout only whole earlier chunks are out.
-        let rendered = rendered.into_iter().collect::<CliResult<Vec<String>>>()?;
-        if first_chunk {
-            match format {
-                Format::Json => sink.write("[\n")?,
-                Format::Csv => sink.write(&output::csv_line(&color::csv_header(fields)))?,
-                Format::Table => {}
-            }
-        }
-        for text in &rendered {
+    let reader = std::thread::spawn(move || read_chunks(lines, &tx, &recycled));
+    // The previous chunk's text, written (and, to a file, synced) on this
+    // thread while the next chunk is computed on the rayon pool.
+    let mut pending: Vec<String> = Vec::new();
+    let write = |sink: &mut Sink, texts: &[String]| -> CliResult<()> {
+        for text in texts {
             sink.write(text)?;
         }
-        done += n;
+        sink.sync_data()
+    };
+    for chunk in rx.iter() {
+        let chunk = match chunk {
+            Ok(chunk) => chunk,
+            Err(e) => {
+                write(&mut sink, &pending)?;
+                return Err(CliError::data(format!(
+                    "{source}:{}: cannot read: {e}",
+                    lines_before + 1
+                )));
+            }
+        };
+        let buf = &chunk.buf[..chunk.len];
+        if buf.is_empty() {
+            break;
+        }
+        let (written, computed) = std::thread::scope(|scope| {
+            let work = scope.spawn(|| job.chunk(buf, lines_before, done, &mut scratch));
+            let written = write(&mut sink, &pending);
+            let computed = work
+                .join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+            (written, computed)
+        });
+        // In order: the earlier chunk's write, then this chunk's errors
+        // (all before any of its output: in a file the temporary is dropped;
+        // on stdout only whole earlier chunks are out).
+        written?;
+        let (mut rendered, lines, n) = computed?;
+        pending.clear();
+        lines_before += lines;
+        if n > 0 {
+            if done == 0 {
+                match format {
+                    Format::Json => pending.push("[\n".into()),
+                    Format::Csv => pending.push(output::csv_line(&color::csv_header(fields))),
+                    Format::Table => {}
+                }
+            }
+            pending.append(&mut rendered);
+            done += n;
+        }
         progress.update(done as u64, chunk.bytes);
         if sink.closed() {
+            pending.clear();
             break;
         }
         let _ = recycle.send(chunk);
     }
+    write(&mut sink, &pending)?;
     drop(rx);
     // The reader ends at the end of the input, or at its next send once the
     // receiver is gone; it holds nothing that needs reporting.
@@ -760,16 +779,438 @@ pub fn run(
     sink.finish()
 }
 
+/// Fill chunks of whole lines from `lines` and send them, until the end of
+/// the input (an empty chunk), a read error, or the receiver hanging up.
+/// Buffers come back through `recycled` and are reused as they are: bytes
+/// past `len` are stale, never zeroed again.
+fn read_chunks(
+    mut lines: Lines,
+    tx: &std::sync::mpsc::SyncSender<std::io::Result<Chunk>>,
+    recycled: &std::sync::mpsc::Receiver<Chunk>,
+) {
+    let mut carry: Vec<u8> = Vec::new();
+    loop {
+        let mut chunk = recycled.try_recv().unwrap_or_else(|_| Chunk {
+            buf: Vec::new(),
+            len: 0,
+            bytes: 0,
+        });
+        let need = CHUNK_BYTES.max(carry.len()) + SLACK;
+        if chunk.buf.len() < need {
+            chunk.buf.resize(need, 0);
+        }
+        chunk.buf[..carry.len()].copy_from_slice(&carry);
+        chunk.len = carry.len();
+        carry.clear();
+        let filled = (|| -> std::io::Result<bool> {
+            loop {
+                let len = chunk.len;
+                let want = CHUNK_BYTES.max(len + SLACK);
+                if chunk.buf.len() < want {
+                    chunk.buf.resize(want, 0);
+                }
+                let n = loop {
+                    match std::io::Read::read(&mut lines.reader, &mut chunk.buf[len..want]) {
+                        Ok(n) => break n,
+                        Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+                        Err(e) => return Err(e),
+                    }
+                };
+                chunk.len = len + n;
+                lines.bytes += n as u64;
+                if n == 0 {
+                    return Ok(true);
+                }
+                if chunk.len >= CHUNK_BYTES
+                    && let Some(p) = memchr::memrchr(b'\n', &chunk.buf[..chunk.len])
+                {
+                    carry.extend_from_slice(&chunk.buf[p + 1..chunk.len]);
+                    chunk.len = p + 1;
+                    return Ok(false);
+                }
+            }
+        })();
+        chunk.bytes = lines.bytes;
+        let (sent, last) = match filled {
+            Ok(eof) => {
+                let last = eof && chunk.len == 0;
+                (tx.send(Ok(chunk)), last)
+            }
+            Err(e) => (tx.send(Err(e)), true),
+        };
+        if sent.is_err() || last {
+            return;
+        }
+    }
+}
+
+/// Rows parsed before each call of the batch kernel within a piece.
+const BLOCK_ROWS: usize = 64;
+
+/// One piece's data rows, parsed and integrated: per row its line (counted
+/// from 1 at the piece's start) and its name's range in the chunk, and XYZ.
+struct Piece {
+    /// Lines in the piece, comments and blank lines included.
+    lines: usize,
+    rows: Vec<(usize, Range<usize>)>,
+    xyz: Vec<Xyz>,
+}
+
+/// What every piece of every chunk shares.
+struct Job<'a> {
+    source: &'a str,
+    header: &'a Header,
+    weights: &'a XyzWeights,
+    setup: &'a Setup,
+    white: &'a color::White,
+    fields: &'a [Field],
+    format: Format,
+    swatch: bool,
+    stem: &'a str,
+}
+
+impl Job<'_> {
+    /// One chunk (whole lines after `lines_before` lines and `done` rows):
+    /// its text per piece, its number of lines and of rows.
+    fn chunk(
+        &self,
+        buf: &[u8],
+        lines_before: usize,
+        done: usize,
+        scratch: &mut [Vec<f64>],
+    ) -> CliResult<(Vec<String>, usize, usize)> {
+        // Pieces cut at line ends, each parsed and integrated by one task.
+        let mut cuts = vec![0usize];
+        for k in 1..PIECES {
+            let at = (buf.len() * k / PIECES).max(*cuts.last().unwrap_or(&0));
+            let cut = memchr::memchr(b'\n', &buf[at..]).map_or(buf.len(), |i| at + i + 1);
+            cuts.push(cut);
+        }
+        cuts.push(buf.len());
+        if self.header.has_name && self.format == Format::Csv {
+            return self.chunk_fused(buf, &cuts, lines_before, scratch);
+        }
+        let parsed: Vec<CliResult<Piece>> = cuts
+            .par_windows(2)
+            .zip(scratch.par_iter_mut())
+            .map(|(w, values)| self.parse_piece(buf, w[0]..w[1], lines_before, values))
+            .collect();
+        // The first parse error of the chunk, in row order, wins (as before
+        // any colour is derived).
+        let pieces = parsed.into_iter().collect::<CliResult<Vec<Piece>>>()?;
+        // Each piece's first line and row, for messages and default names.
+        let mut starts = Vec::with_capacity(pieces.len());
+        let (mut line, mut row) = (lines_before, done);
+        for p in &pieces {
+            starts.push((line, row));
+            line += p.lines;
+            row += p.xyz.len();
+        }
+        let first_chunk = done == 0;
+        let rendered: Vec<CliResult<String>> = pieces
+            .par_iter()
+            .zip(starts.par_iter())
+            .map(|(p, &(line, row))| {
+                self.render_piece(buf, p, &|| line, row, first_chunk && row == 0)
+            })
+            .collect();
+        let rendered = rendered.into_iter().collect::<CliResult<Vec<String>>>()?;
+        Ok((rendered, line - lines_before, row - done))
+    }
+
+    /// [`chunk`](Job::chunk) when no row needs anything of the pieces before
+    /// it (named rows, CSV: no running index, no leading separator): each
+    /// task parses, integrates and renders its piece in one go, with no
+    /// barrier between.  A piece's line numbers, needed only for a message,
+    /// are counted then.  Messages keep their order: the chunk's first bad
+    /// row, else its first bad colour.
+    fn chunk_fused(
+        &self,
+        buf: &[u8],
+        cuts: &[usize],
+        lines_before: usize,
+        scratch: &mut [Vec<f64>],
+    ) -> CliResult<(Vec<String>, usize, usize)> {
+        type Rendered = CliResult<(String, usize, usize)>;
+        let results: Vec<CliResult<Rendered>> = cuts
+            .par_windows(2)
+            .zip(scratch.par_iter_mut())
+            .map(|(w, values)| {
+                let piece = self.parse_piece(buf, w[0]..w[1], lines_before, values)?;
+                let base = || lines_before + memchr::memchr_iter(b'\n', &buf[..w[0]]).count();
+                Ok(self
+                    .render_piece(buf, &piece, &base, 0, false)
+                    .map(|text| (text, piece.lines, piece.xyz.len())))
+            })
+            .collect();
+        let pieces = results.into_iter().collect::<CliResult<Vec<Rendered>>>()?;
+        let pieces = pieces.into_iter().collect::<CliResult<Vec<_>>>()?;
+        let (mut lines, mut rows) = (0, 0);
+        let texts = pieces
+            .into_iter()
+            .map(|(text, l, r)| {
+                lines += l;
+                rows += r;
+                text
+            })
+            .collect();
+        Ok((texts, lines, rows))
+    }
+
+    /// Parse the whole lines of `buf[range]` and integrate them, `values`
+    /// holding [`BLOCK_ROWS`] rows at a time.  On a bad row the piece stops:
+    /// its line number, counted only then, goes into the message.
+    fn parse_piece(
+        &self,
+        buf: &[u8],
+        range: Range<usize>,
+        lines_before: usize,
+        values: &mut [f64],
+    ) -> CliResult<Piece> {
+        let bands = self.header.wavelengths.len();
+        let mut piece = Piece {
+            lines: 0,
+            rows: Vec::with_capacity((range.end - range.start) / (bands * 4 + 1) + 1),
+            xyz: Vec::new(),
+        };
+        let mut block = 0;
+        let mut by = vec![0.0; bands];
+        let mut start = range.start;
+        while start < range.end {
+            let stop =
+                memchr::memchr(b'\n', &buf[start..range.end]).map_or(range.end, |i| start + i);
+            piece.lines += 1;
+            let mut end = stop;
+            while end > start && buf[end - 1] == b'\r' {
+                end -= 1;
+            }
+            let content = buf[start..end].trim_ascii();
+            if !content.is_empty() && !content.starts_with(b"#") {
+                let slot = &mut values[block * bands..(block + 1) * bands];
+                let line = piece.lines;
+                match parse_row(
+                    self.source,
+                    self.header,
+                    buf,
+                    line,
+                    start..end,
+                    slot,
+                    &mut by,
+                ) {
+                    Ok(name) => piece.rows.push((piece.lines, name)),
+                    Err(_) => {
+                        let line = lines_before
+                            + memchr::memchr_iter(b'\n', &buf[..range.start]).count()
+                            + piece.lines;
+                        return Err(parse_row(
+                            self.source,
+                            self.header,
+                            buf,
+                            line,
+                            start..end,
+                            slot,
+                            &mut by,
+                        )
+                        .err()
+                        .unwrap_or_else(|| {
+                            CliError::data(format!("{}:{line}: bad row", self.source))
+                        }));
+                    }
+                }
+                block += 1;
+                if block == BLOCK_ROWS {
+                    self.integrate(&values[..block * bands], &mut piece.xyz)?;
+                    block = 0;
+                }
+            }
+            start = stop + 1;
+        }
+        self.integrate(&values[..block * bands], &mut piece.xyz)?;
+        Ok(piece)
+    }
+
+    /// Append the XYZ of the rows in `values` to `xyz`.
+    fn integrate(&self, values: &[f64], xyz: &mut Vec<Xyz>) -> CliResult<()> {
+        let bands = self.header.wavelengths.len();
+        let k = values.len() / bands;
+        if k == 0 {
+            return Ok(());
+        }
+        let at = xyz.len();
+        xyz.resize(at + k, Xyz::default());
+        self.weights
+            .apply_batch_into(values, &mut xyz[at..])
+            .map_err(|e| CliError::data(format!("{}: {e}", self.source)))
+    }
+
+    /// A piece's output: its first line is `line_base + 1`-based counting
+    /// from there, its first row is the `row_base`-th of the input.
+    fn render_piece(
+        &self,
+        buf: &[u8],
+        piece: &Piece,
+        line_base: &dyn Fn() -> usize,
+        row_base: usize,
+        first: bool,
+    ) -> CliResult<String> {
+        let (setup, source) = (self.setup, self.source);
+        let cs = setup.colourspace;
+        let needs = Needs::of(self.fields);
+        let mut out = String::with_capacity(piece.xyz.len() * 160);
+        for (i, ((local, name), xyz)) in piece.rows.iter().zip(&piece.xyz).enumerate() {
+            let line = || line_base() + local;
+            let raw = xyz.to_array();
+            if raw.iter().any(|v| !v.is_finite()) {
+                let e = Error::Overflow {
+                    operation: "the tristimulus sum",
+                };
+                return Err(CliError::data(format!(
+                    "{source}:{}: {e}; expected spectral values of moderate size",
+                    line()
+                )));
+            }
+            let (report, rel) = if setup.reflectance.is_some() {
+                (raw, raw)
+            } else {
+                let y = raw[1];
+                if y.is_nan() || y <= 0.0 {
+                    let e = Error::ZeroNormalisation {
+                        what: "the source's luminance Y",
+                        value: y,
+                    };
+                    return Err(CliError::data(format!(
+                        "{source}:{}: {e}; expected an emission spectrum with Y > 0 \
+                         (or use --reflectance)",
+                        line()
+                    )));
+                }
+                let rel = [raw[0] / y * 100.0, 100.0, raw[2] / y * 100.0];
+                (if setup.absolute { raw } else { rel }, rel)
+            };
+            let name = if self.header.has_name {
+                unquote(std::str::from_utf8(&buf[name.clone()]).unwrap_or_default())
+            } else {
+                Cow::Owned(format!("{}[{}]", self.stem, row_base + i))
+            };
+            // CSV takes the name as it is; the other formats read it from
+            // the colour.
+            let owned = if self.format == Format::Csv {
+                String::new()
+            } else {
+                name.clone().into_owned()
+            };
+            let c = color::derive(setup, owned, report, rel, self.white, needs);
+            match self.format {
+                Format::Json => {
+                    out.push_str(if first && i == 0 { "  " } else { ",\n  " });
+                    out.push_str(&color::json_object(&c, self.fields, cs));
+                }
+                Format::Csv => color::csv_record_into(&mut out, &name, &c, self.fields, cs),
+                Format::Table => {
+                    if !(first && i == 0) {
+                        out.push('\n');
+                    }
+                    color::table_entry(&mut out, &c, self.fields, cs, self.swatch);
+                }
+            }
+        }
+        Ok(out)
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::{fast_f64, parse_plain_row};
+    use super::{digits_value, fast_f64, leading_digits, parse_plain_row};
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(20_000))]
+
+        /// The eight-byte digit scan and value against byte-by-byte.
+        #[test]
+        fn swar_digits_equal_bytewise(bytes in proptest::array::uniform8(prop_oneof![
+            4 => b'0'..=b'9',
+            1 => any::<u8>(),
+        ])) {
+            let word = u64::from_le_bytes(bytes);
+            let k = bytes.iter().take_while(|b| b.is_ascii_digit()).count();
+            prop_assert_eq!(leading_digits(word), k);
+            for j in 1..=k {
+                let want = bytes[..j].iter().fold(0u64, |a, &b| a * 10 + u64::from(b - b'0'));
+                prop_assert_eq!(digits_value(word, j), want);
+            }
+        }
+
+        /// Rows whose cells mostly share one layout (the learnt-layout path),
+        /// with odd cells between, parse to the bits of `str::parse`.
+        #[test]
+        fn shared_layout_rows_equal_std_parse(
+            int in 0usize..5,
+            frac in 0usize..8,
+            seeds in proptest::collection::vec(any::<u64>(), 2..12),
+            odd in proptest::collection::vec("[-+ ]?[0-9]{0,9}(\\.[0-9]{0,9})?", 0..3),
+        ) {
+            let mut cells: Vec<String> = seeds
+                .iter()
+                .map(|s| {
+                    let digits = format!("{:016}", s % 10_000_000_000_000_000);
+                    format!("{}.{}", &digits[..int], &digits[8..8 + frac])
+                })
+                .collect();
+            for (k, o) in odd.iter().enumerate() {
+                let at = (k * 7) % cells.len();
+                cells[at] = o.clone();
+            }
+            let row = cells.join(",");
+            let mut got = vec![0.0; cells.len()];
+            if parse_plain_row(row.as_bytes(), b',', &mut got, &mut vec![0.0; cells.len()]) {
+                for (c, g) in cells.iter().zip(&got) {
+                    let want: f64 = c.trim().parse().unwrap();
+                    prop_assert_eq!(g.to_bits(), want.to_bits(), "{} in {}", c, row);
+                }
+            } else {
+                prop_assert!(cells.iter().any(|c| {
+                    let digits = c.bytes().filter(u8::is_ascii_digit).count();
+                    digits == 0 || digits > 15 || c.contains("+ ") || c.contains("- ")
+                }), "{}", row);
+            }
+        }
+
+        /// Rows of decimals (and near misses) parse to the bits of
+        /// `str::parse`, or go to the general parser.
+        #[test]
+        fn plain_rows_equal_std_parse(
+            cells in proptest::collection::vec("[-+]?[0-9]{0,4}(\\.[0-9]{0,18})?([eE][0-9])?", 1..6),
+            pad in " ?",
+        ) {
+            let row = cells.iter().map(|c| format!("{pad}{c}")).collect::<Vec<_>>().join(",");
+            let mut got = vec![0.0; cells.len()];
+            if parse_plain_row(row.as_bytes(), b',', &mut got, &mut vec![0.0; cells.len()]) {
+                for (c, g) in cells.iter().zip(&got) {
+                    let want: f64 = c.parse().unwrap();
+                    prop_assert_eq!(g.to_bits(), want.to_bits(), "{} in {}", c, row);
+                }
+            } else {
+                // Only cells the fast path must not take are refused.
+                prop_assert!(cells.iter().any(|c| {
+                    let digits = c.bytes().filter(u8::is_ascii_digit).count();
+                    digits == 0 || digits > 15 || c.contains(['e', 'E'])
+                }), "{}", row);
+            }
+        }
+    }
 
     #[test]
     fn plain_rows() {
         let mut v = [0.0; 3];
-        assert!(parse_plain_row(b"0.5, -1.25 ,3", b',', &mut v));
+        assert!(parse_plain_row(
+            b"0.5, -1.25 ,3",
+            b',',
+            &mut v,
+            &mut [0.0; 3]
+        ));
         assert_eq!(v, [0.5, -1.25, 3.0]);
-        assert!(parse_plain_row(b"1\t2\t3", b'\t', &mut v));
+        assert!(parse_plain_row(b"1\t2\t3", b'\t', &mut v, &mut [0.0; 3]));
         assert_eq!(v, [1.0, 2.0, 3.0]);
         for bad in [
             &b"1,2"[..],
@@ -780,7 +1221,10 @@ mod tests {
             b"1e2,2,3",
             b"1;2;3",
         ] {
-            assert!(!parse_plain_row(bad, b',', &mut v), "{bad:?}");
+            assert!(
+                !parse_plain_row(bad, b',', &mut v, &mut [0.0; 3]),
+                "{bad:?}"
+            );
         }
     }
 
@@ -808,7 +1252,10 @@ mod tests {
                 "{s}"
             );
             let mut v = [0.0];
-            assert!(parse_plain_row(s.as_bytes(), b',', &mut v), "{s}");
+            assert!(
+                parse_plain_row(s.as_bytes(), b',', &mut v, &mut [0.0]),
+                "{s}"
+            );
             assert_eq!(v[0].to_bits(), want.to_bits(), "{s}");
         }
         for s in ["0.375522", "1", "3.", ".5", "+2.25", "-0", "100"] {

@@ -97,6 +97,12 @@ fn scene_errors_name_the_json_path() {
     let mut v = base();
     v["camera"]["perspective"] = json!({"fovy": 40, "near": 0.1, "far": 10});
     assert!(scene_err(v).starts_with("camera: give exactly one"));
+    let mut v = base();
+    v["materials"]["m"]["back"] = json!({"back": {"shininess": 500}});
+    assert!(scene_err(v).starts_with("materials.m.back.back"));
+    let mut v = base();
+    v["camera"]["ortho"] = json!([-1, 1, -1, 1, 10, 0.1]);
+    assert!(scene_err(v).starts_with("camera.ortho: near 10 must be < far 0.1"));
     let e = scene_err(json!([1, 2]));
     assert!(e.starts_with("scene: "), "{e}");
 }

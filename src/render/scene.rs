@@ -561,6 +561,12 @@ impl Scene {
             validate_material(m, &format!("materials.{name}"))?;
             if let Some(b) = &m.back {
                 validate_material(b, &format!("materials.{name}.back"))?;
+                if b.back.is_some() {
+                    return Err(err(
+                        format!("materials.{name}.back.back"),
+                        "a back material has no back of its own",
+                    ));
+                }
             }
         }
         for (i, o) in self.objects.iter().enumerate() {
@@ -649,11 +655,20 @@ impl Scene {
                 )?;
             }
             (None, Some([l, r, b, t, n, f])) => {
-                if !(l != r && b != t && n != f && [l, r, b, t, n, f].iter().all(|v| v.is_finite()))
-                {
+                if !(l != r && b != t && [l, r, b, t, n, f].iter().all(|v| v.is_finite())) {
                     return Err(err(
                         "camera.ortho",
-                        "[left, right, bottom, top, near, far] must be finite with left ≠ right, bottom ≠ top, near ≠ far",
+                        "[left, right, bottom, top, near, far] must be finite with left ≠ right, bottom ≠ top",
+                    ));
+                }
+                // glOrtho takes near > far, but then its depth test keeps
+                // the farthest surface; a ray caster shows the nearest.
+                if n >= f {
+                    return Err(err(
+                        "camera.ortho",
+                        format!(
+                            "near {n} must be < far {f} (glOrtho's reversed depth range is not supported)"
+                        ),
                     ));
                 }
             }

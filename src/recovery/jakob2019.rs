@@ -255,6 +255,7 @@ pub fn eval_normalised_f32_scalar(c: [f32; 3], t: &[f32], out: &mut [f32]) {
 /// The CPU must support AVX2 and FMA.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
+#[inline]
 unsafe fn eval_normalised_avx2(c: [f32; 3], t: &[f32], out: &mut [f32]) {
     use std::arch::x86_64::*;
     let n = t.len().min(out.len());
@@ -1130,7 +1131,7 @@ impl Table {
     /// [`lookup`](Self::lookup), as normalised coefficients.
     #[inline]
     pub fn lookup_normalised(&self, rgb: [f64; 3]) -> [f64; 3] {
-        match self.interpolate(rgb.map(|v| v as f32)) {
+        match self.interpolate(rgb.map(|v| v as f32), Kernel::best()) {
             Interpolated::Black(l) => self.node(l, 0, 0, 0).map(f64::from),
             Interpolated::Values { u, z } => {
                 // R = z · (R / z), then the sigmoid through the three values.
@@ -1146,7 +1147,7 @@ impl Table {
     /// once: [`spectra_f32`](Self::spectra_f32).
     #[inline]
     pub fn lookup_f32(&self, rgb: [f32; 3]) -> [f32; 3] {
-        self.lookup_f32_with(rgb, tricubic)
+        self.lookup_f32_with(rgb, Kernel::best())
     }
 
     /// Reflectances of many linear RGB (clamped to [0, 1], as
@@ -1166,16 +1167,13 @@ impl Table {
             return Ok(());
         }
         #[cfg(target_arch = "x86_64")]
-        if use_avx2() {
+        if Kernel::best() == Kernel::Avx2 {
             // SAFETY: AVX2 and FMA are present (checked).
             unsafe { self.spectra_avx2(rgbs, t, out) };
             return Ok(());
         }
         for (rgb, o) in rgbs.iter().zip(out.chunks_exact_mut(t.len())) {
-            let c = self.lookup_f32_with(*rgb, |table, l, x, y, z| {
-                let (runs, flat) = tricubic_runs(table, l, x, y, z);
-                runs.combine(flat)
-            });
+            let c = self.lookup_f32_with(*rgb, Kernel::Scalar);
             eval_normalised_f32_scalar(c, t, o);
         }
         Ok(())
@@ -1187,24 +1185,15 @@ impl Table {
     #[target_feature(enable = "avx2,fma")]
     unsafe fn spectra_avx2(&self, rgbs: &[[f32; 3]], t: &[f32], out: &mut [f32]) {
         for (rgb, o) in rgbs.iter().zip(out.chunks_exact_mut(t.len())) {
-            let c = self.lookup_f32_with(*rgb, |table, l, x, y, z| {
-                let (runs, flat) = tricubic_runs(table, l, x, y, z);
-                // SAFETY: AVX2 + FMA (caller); runs inside `flat`
-                // (asserted by tricubic_runs).
-                unsafe { runs.combine_avx2(flat) }
-            });
+            let c = self.lookup_f32_with(*rgb, Kernel::Avx2);
             // SAFETY: AVX2 + FMA (caller).
             unsafe { eval_normalised_avx2(c, t, o) };
         }
     }
 
     #[inline(always)]
-    fn lookup_f32_with(
-        &self,
-        rgb: [f32; 3],
-        combine: impl FnMut(&Table, usize, f32, f32, f32) -> [f32; 3],
-    ) -> [f32; 3] {
-        match self.interpolate_with(rgb, combine) {
+    fn lookup_f32_with(&self, rgb: [f32; 3], kernel: Kernel) -> [f32; 3] {
+        match self.interpolate(rgb, kernel) {
             Interpolated::Black(l) => self.node(l, 0, 0, 0),
             Interpolated::Values { u, z } => {
                 let q = u.map(|v| {
@@ -1225,18 +1214,9 @@ impl Table {
     }
 
     /// Clamp to [0, 1] (NaN → 0), pick the largest channel (ties as pbrt)
-    /// and interpolate R / z there.
+    /// and interpolate R / z there with `kernel`.
     #[inline(always)]
-    fn interpolate(&self, rgb: [f32; 3]) -> Interpolated {
-        self.interpolate_with(rgb, tricubic)
-    }
-
-    #[inline(always)]
-    fn interpolate_with(
-        &self,
-        rgb: [f32; 3],
-        mut combine: impl FnMut(&Table, usize, f32, f32, f32) -> [f32; 3],
-    ) -> Interpolated {
+    fn interpolate(&self, rgb: [f32; 3], kernel: Kernel) -> Interpolated {
         let rgb = rgb.map(|v| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) });
         let [r, g, b] = rgb;
         let l = if r > g {
@@ -1251,10 +1231,36 @@ impl Table {
             return Interpolated::Black(l);
         }
         let (x, y) = (rgb[(l + 1) % 3] / z, rgb[(l + 2) % 3] / z);
-        Interpolated::Values {
-            u: combine(self, l, x, y, z),
-            z,
+        let (runs, flat) = tricubic_runs(self, l, x, y, z);
+        let u = match kernel {
+            // SAFETY: Kernel::Avx2 is only chosen where the CPU has AVX2 and
+            // FMA (Kernel::best); every run is inside `flat` (asserted by
+            // tricubic_runs).
+            #[cfg(target_arch = "x86_64")]
+            Kernel::Avx2 => unsafe { runs.combine_avx2(flat) },
+            _ => runs.combine(flat),
+        };
+        Interpolated::Values { u, z }
+    }
+}
+
+/// Which tricubic kernel runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kernel {
+    Scalar,
+    #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+    Avx2,
+}
+
+impl Kernel {
+    /// AVX2 + FMA where present and not turned off by `PRISM_SIMD=scalar`.
+    #[inline]
+    fn best() -> Kernel {
+        #[cfg(target_arch = "x86_64")]
+        if use_avx2() {
+            return Kernel::Avx2;
         }
+        Kernel::Scalar
     }
 }
 
@@ -1301,19 +1307,6 @@ fn tricubic_runs(table: &Table, l: usize, x: f32, y: f32, z: f32) -> (Runs, &[f3
     // last is the furthest.
     assert!(runs.offsets[15] + 16 <= flat.len());
     (runs, flat)
-}
-
-/// [`tricubic_runs`], combined by the best kernel this CPU has.
-#[inline(always)]
-fn tricubic(table: &Table, l: usize, x: f32, y: f32, z: f32) -> [f32; 3] {
-    let (runs, flat) = tricubic_runs(table, l, x, y, z);
-    #[cfg(target_arch = "x86_64")]
-    if use_avx2() {
-        // SAFETY: the CPU has AVX2 and FMA (checked); every run's 16
-        // values are inside `flat` (asserted by tricubic_runs).
-        return unsafe { runs.combine_avx2(flat) };
-    }
-    runs.combine(flat)
 }
 
 /// AVX2 + FMA present and not turned off by `PRISM_SIMD=scalar` (read once;
@@ -1374,6 +1367,7 @@ impl Runs {
     /// The CPU must support AVX2 and FMA, and `offsets[r] + 16 ≤ flat.len()`.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
+    #[inline]
     unsafe fn combine_avx2(&self, flat: &[f32]) -> [f32; 3] {
         use std::arch::x86_64::*;
         let p = flat.as_ptr();
@@ -1691,16 +1685,17 @@ mod tests {
         let (mut worst_u, mut worst_s, mut worst_e2e) = (0.0f32, 0.0f32, 0.0f32);
         let rel = |g: f32, w: f32| (g - w).abs() / w.abs().max(f32::MIN_POSITIVE);
         for (rgb, got) in rgbs.iter().zip(fast.chunks_exact(t.len())) {
-            let c = table.lookup_f32_with(*rgb, |table, l, x, y, z| {
-                let (runs, flat) = tricubic_runs(table, l, x, y, z);
-                let u = runs.combine(flat);
-                // SAFETY: AVX2 + FMA checked above; runs inside `flat`.
-                let v = unsafe { runs.combine_avx2(flat) };
+            if let Interpolated::Values { u, z } = table.interpolate(*rgb, Kernel::Scalar) {
+                let Interpolated::Values { u: v, z: zv } = table.interpolate(*rgb, Kernel::Avx2)
+                else {
+                    panic!("same branch");
+                };
+                assert_eq!(z, zv);
                 for q in 0..3 {
                     worst_u = worst_u.max(rel(v[q], u[q]));
                 }
-                u
-            });
+            }
+            let c = table.lookup_f32_with(*rgb, Kernel::Scalar);
             let mut want = vec![0.0f32; t.len()];
             let mut simd = vec![0.0f32; t.len()];
             eval_normalised_f32_scalar(c, &t, &mut want);

@@ -66,9 +66,15 @@ fn frames(c: &mut Criterion) {
     g.warm_up_time(Duration::from_secs(1));
     g.measurement_time(Duration::from_secs(5));
     g.throughput(Throughput::Elements(WIDTH as u64 * HEIGHT as u64));
-    for (mode, wavelengths, label) in [("rgb", 32, "rgb"), ("spectral", 32, "spectral_32")] {
-        let scene = Scene::from_json(&scene_json(mode, wavelengths), Path::new("."))
+    for (mode, wavelengths, hoist, label) in [
+        ("rgb", 32, true, "rgb"),
+        ("spectral", 32, true, "spectral_32"),
+        ("spectral", 32, false, "spectral_32_per_wavelength"),
+        ("spectral", 81, false, "spectral_81_per_wavelength"),
+    ] {
+        let mut scene = Scene::from_json(&scene_json(mode, wavelengths), Path::new("."))
             .expect("the bench scene is valid");
+        scene.render.hoist = hoist;
         g.bench_function(BenchmarkId::from_parameter(label), |b| {
             b.iter(|| black_box(render(black_box(&scene), &|_| {}).expect("renders")))
         });

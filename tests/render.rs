@@ -440,3 +440,38 @@ fn obj_meshes_csv_colours_and_back_faces() {
     let e = render(&s, &|_| {}).unwrap_err();
     assert!(e.starts_with("objects[0].file"), "{e}");
 }
+
+/// Exact hoisting: spectral renders with the (material, light, term)
+/// products folded into XYZ equal the per-wavelength loop to rounding
+/// (the frame is f32: 1e-6 of the brightest pixel).
+#[test]
+fn hoisting_equals_the_per_wavelength_loop() {
+    let text = std::fs::read_to_string("examples/scenes/readme.json").unwrap();
+    let mut v: Value = serde_json::from_str(&text).unwrap();
+    v["image"] = json!({"width": 96, "height": 64});
+    v["light_model"]["two_sided"] = json!(true);
+    for shading in ["phong", "gouraud"] {
+        v["render"]["shading"] = json!(shading);
+        let mut frame = |hoist: bool| {
+            v["render"]["hoist"] = json!(hoist);
+            let s = Scene::from_json(&v.to_string(), Path::new("examples/scenes")).unwrap();
+            render(&s, &|_| {}).unwrap().frame
+        };
+        let (a, b) = (frame(true), frame(false));
+        let peak = b
+            .pixels
+            .iter()
+            .flatten()
+            .fold(0.0f32, |m, v| m.max(v.abs())) as f64;
+        let worst = a
+            .pixels
+            .iter()
+            .flatten()
+            .zip(b.pixels.iter().flatten())
+            .fold(0.0f64, |m, (x, y)| m.max((*x as f64 - *y as f64).abs()));
+        assert!(
+            peak > 0.1 && worst <= 1e-6 * peak,
+            "{shading}: {worst} of {peak}"
+        );
+    }
+}

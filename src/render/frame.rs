@@ -47,9 +47,12 @@ pub struct Rendered {
 /// How a pixel's colour is formed from lit channels.
 trait Output: Sync {
     type C: Channels + Send + Sync;
-    /// The colour of channels produced by `shade` (clamped RGB, or XYZ).
+    /// The colour (clamped RGB, or XYZ) of material `id`'s front or back
+    /// (`back`) under `factors`.
     fn colour(
         &self,
+        id: usize,
+        back: bool,
         lighting: &Lighting<Self::C>,
         material: &Material<Self::C>,
         factors: &[LightFactors],
@@ -61,6 +64,8 @@ impl Output for RgbOut {
     type C = [f64; 3];
     fn colour(
         &self,
+        _id: usize,
+        _back: bool,
         lighting: &Lighting<[f64; 3]>,
         material: &Material<[f64; 3]>,
         factors: &[LightFactors],
@@ -71,16 +76,90 @@ impl Output for RgbOut {
     }
 }
 
-struct SpectralOut<'a>(&'a SpectralContext);
+/// Spectral output: the per-wavelength channel loop folded into XYZ, or —
+/// exact hoisting — the same sum regrouped.  XYZ is linear in every
+/// spectral factor, so for spectra constant over a surface
+///
+/// ```text
+/// XYZ = Σ_λ w(λ) [e + a_m a_s + Σ_i f_a,i a_m a_i + f_d,i d_m d_i + f_s,i s_m s_i]
+///     = E + Σ_i f_a,i A_i + f_d,i D_i + f_s,i S_i
+/// ```
+///
+/// with E = Σ w (e + a_m a_s), A_i = Σ w a_m a_i, … precomputed per material
+/// and light: a few multiply-adds per light and pixel instead of three per
+/// light and wavelength, and equal to the per-wavelength result to
+/// rounding (tested).
+struct SpectralOut<'a> {
+    ctx: &'a SpectralContext,
+    /// Per material: front and back (E, per light [A, D, S]); None: the
+    /// per-wavelength loop.
+    hoisted: Option<Vec<[Hoisted; 2]>>,
+}
+
+struct Hoisted {
+    base: [f64; 3],
+    terms: Vec<[[f64; 3]; 3]>,
+}
+
+impl<'a> SpectralOut<'a> {
+    fn new(ctx: &'a SpectralContext, lightings: &[Lighting<Vec<f64>>], hoist: bool) -> Self {
+        let xyz_of = |f: &dyn Fn(usize) -> f64| {
+            let mut xyz = [0.0; 3];
+            for (k, w) in ctx.weights.iter().enumerate() {
+                let v = f(k);
+                for c in 0..3 {
+                    xyz[c] += v * w[c];
+                }
+            }
+            xyz
+        };
+        let fold = |l: &Lighting<Vec<f64>>, m: &Material<Vec<f64>>| Hoisted {
+            base: xyz_of(&|k| m.emission[k] + m.ambient[k] * l.model.ambient[k]),
+            terms: l
+                .lights
+                .iter()
+                .map(|light| {
+                    [
+                        xyz_of(&|k| m.ambient[k] * light.ambient[k]),
+                        xyz_of(&|k| m.diffuse[k] * light.diffuse[k]),
+                        xyz_of(&|k| m.specular[k] * light.specular[k]),
+                    ]
+                })
+                .collect(),
+        };
+        SpectralOut {
+            ctx,
+            hoisted: hoist.then(|| {
+                lightings
+                    .iter()
+                    .map(|l| [fold(l, &l.front), fold(l, &l.back)])
+                    .collect()
+            }),
+        }
+    }
+}
+
 impl Output for SpectralOut<'_> {
     type C = Vec<f64>;
     fn colour(
         &self,
+        id: usize,
+        back: bool,
         lighting: &Lighting<Vec<f64>>,
         material: &Material<Vec<f64>>,
         factors: &[LightFactors],
     ) -> [f64; 3] {
-        let w = &self.0.weights;
+        if let Some(h) = &self.hoisted {
+            let h = &h[id][back as usize];
+            let mut xyz = h.base;
+            for (t, f) in h.terms.iter().zip(factors) {
+                for c in 0..3 {
+                    xyz[c] += f.ambient * t[0][c] + f.diffuse * t[1][c] + f.specular * t[2][c];
+                }
+            }
+            return xyz;
+        }
+        let w = &self.ctx.weights;
         let mut xyz = [0.0; 3];
         lighting.shade_into(material, factors, |i, v| {
             for c in 0..3 {
@@ -167,7 +246,7 @@ impl<C: Channels> World<C> {
         } else {
             &lighting.front
         };
-        out.colour(lighting, material, &f[..count])
+        out.colour(material_id, back, lighting, material, &f[..count])
     }
 }
 
@@ -558,14 +637,8 @@ pub fn render(scene: &Scene, progress: &(dyn Fn(u64) + Sync)) -> Result<Rendered
                 None => [0.0; 3],
             };
             warnings.extend(w);
-            let mut frame = render_with(
-                scene,
-                &camera,
-                lightings,
-                &SpectralOut(&ctx),
-                background,
-                progress,
-            )?;
+            let out = SpectralOut::new(&ctx, &lightings, scene.render.hoist);
+            let mut frame = render_with(scene, &camera, lightings, &out, background, progress)?;
             // XYZ (Y = 1 for white) → linear sRGB.
             let m = srgb().matrix_xyz_to_rgb();
             for p in frame.pixels.iter_mut() {

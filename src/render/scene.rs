@@ -261,6 +261,16 @@ pub struct RenderSpec {
     pub wavelengths: usize,
     #[serde(default)]
     pub upsampling: Upsampling,
+    /// Spectral mode: fold each (material, light, term) product into XYZ
+    /// once (exact: XYZ is linear in every spectral factor; equal to the
+    /// per-wavelength sum to rounding); `false` runs the per-wavelength
+    /// loop at every pixel.
+    #[serde(default = "yes")]
+    pub hoist: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 fn default_wavelengths() -> usize {
@@ -275,6 +285,7 @@ impl Default for RenderSpec {
             shadows: false,
             wavelengths: default_wavelengths(),
             upsampling: Upsampling::Jakob2019,
+            hoist: true,
         }
     }
 }

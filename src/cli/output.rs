@@ -310,6 +310,38 @@ pub fn swatch(encoded: [f64; 3]) -> String {
     format!("\x1b[48;2;{r};{g};{b}m      \x1b[0m")
 }
 
+/// Write a file through a temporary beside `path` (same extension, so
+/// encoders that go by it pick the right format), then rename it over
+/// `path`: on any failure no partial output is left and an existing file
+/// is untouched.
+pub fn write_atomic(path: &Path, write: impl FnOnce(&Path) -> CliResult<()>) -> CliResult<()> {
+    let shown = path.display();
+    let fail = |e: &dyn std::fmt::Display| {
+        CliError::data(format!(
+            "cannot write output file '{shown}': {e}; expected a writable file path"
+        ))
+    };
+    if path.is_dir() {
+        return Err(fail(&"it is a directory"));
+    }
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let suffix = format!(
+        ".{}",
+        path.extension().and_then(|e| e.to_str()).unwrap_or("out")
+    );
+    let tmp = tempfile::Builder::new()
+        .prefix(".prism-")
+        .suffix(&suffix)
+        .tempfile_in(dir)
+        .map_err(|e| fail(&e))?;
+    write(tmp.path())?;
+    tmp.persist(path).map_err(|e| fail(&e.error))?;
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::push_f64;

@@ -127,32 +127,17 @@ fn register_font() -> CliResult<()> {
 
 /// Draw into a temporary `.png` beside `path`, then rename it over `path`.
 fn write_png(path: &Path, items: &[Item], title: &str) -> CliResult<()> {
-    let shown = path.display();
-    let fail = |e: &dyn std::fmt::Display| {
-        CliError::data(format!(
-            "cannot write output file '{shown}': {e}; expected a writable file path"
-        ))
-    };
-    if path.is_dir() {
-        return Err(fail(&"it is a directory"));
-    }
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    // The bitmap backend picks the encoder from the extension.
-    let tmp = tempfile::Builder::new()
-        .prefix(".prism-plot-")
-        .suffix(".png")
-        .tempfile_in(dir)
-        .map_err(|e| fail(&e))?;
-    {
-        let root = BitMapBackend::new(tmp.path(), (WIDTH, HEIGHT)).into_drawing_area();
+    output::write_atomic(path, |tmp| {
+        // The bitmap backend picks the encoder from the extension.
+        let root = BitMapBackend::new(tmp, (WIDTH, HEIGHT)).into_drawing_area();
         draw(&root, items, title).map_err(drawing_error)?;
-        root.present().map_err(|e| fail(&e))?;
-    }
-    tmp.persist(path).map_err(|e| fail(&e.error))?;
-    Ok(())
+        root.present().map_err(|e| {
+            CliError::data(format!(
+                "cannot write output file '{}': {e}; expected a writable file path",
+                path.display()
+            ))
+        })
+    })
 }
 
 /// The spectrum's colour as a light source: sRGB, scaled so that the largest

@@ -1,13 +1,13 @@
 //! `prism render`: a scene file → PNG or OpenEXR.
 
 use std::io::IsTerminal;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 use prism::render::frame::render;
 use prism::render::scene::{MAX_IMAGE_SIDE, Mode, Scene, Shading};
 
-use super::{CliError, CliResult};
+use super::{CliError, CliResult, output};
 
 #[derive(Args, Debug)]
 pub struct RenderArgs {
@@ -113,35 +113,12 @@ pub fn run(a: RenderArgs) -> CliResult<()> {
     for w in &rendered.warnings {
         eprintln!("prism: warning: {shown}: {w}");
     }
-    write_atomic(&a.output, |tmp| rendered.frame.write(tmp))
-}
-
-/// Write into a temporary file beside `path` (same extension), then rename
-/// it over `path`: no partial output on failure.
-fn write_atomic(path: &Path, write: impl FnOnce(&Path) -> Result<(), String>) -> CliResult<()> {
-    let shown = path.display();
-    let fail = |e: &dyn std::fmt::Display| {
-        CliError::data(format!(
-            "cannot write output file '{shown}': {e}; expected a writable file path"
-        ))
-    };
-    if path.is_dir() {
-        return Err(fail(&"it is a directory"));
-    }
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    let suffix = format!(
-        ".{}",
-        path.extension().and_then(|e| e.to_str()).unwrap_or("png")
-    );
-    let tmp = tempfile::Builder::new()
-        .prefix(".prism-render-")
-        .suffix(&suffix)
-        .tempfile_in(dir)
-        .map_err(|e| fail(&e))?;
-    write(tmp.path()).map_err(|e| fail(&e))?;
-    tmp.persist(path).map_err(|e| fail(&e.error))?;
-    Ok(())
+    output::write_atomic(&a.output, |tmp| {
+        rendered.frame.write(tmp).map_err(|e| {
+            CliError::data(format!(
+                "cannot write output file '{}': {e}; expected a writable file path",
+                a.output.display()
+            ))
+        })
+    })
 }

@@ -341,6 +341,14 @@ pub struct Fitter {
     rgb_to_xyz: [[f64; 3]; 3],
 }
 
+/// One iterate of [`Fitter::solve`]: coefficients, Jacobian, residual, cost.
+struct Iterate {
+    n: [f64; 3],
+    jac: [[f64; 3]; 3],
+    r: [f64; 3],
+    cost: f64,
+}
+
 /// Stop when ΔE76 (the Lab distance minimised) is below this.
 const CONVERGED: f64 = 1.0e-10;
 const MAX_ITERATIONS: usize = 200;
@@ -495,13 +503,31 @@ impl Fitter {
     /// Levenberg–Marquardt-damped Gauss-Newton on the Lab residual from the
     /// normalised `start`; returns the normalised coefficients and ΔE76.
     fn solve(&self, target: [f64; 3], start: [f64; 3]) -> ([f64; 3], f64) {
-        let mut n = clamp_coefficients(start);
-        let (mut lab, mut jac) = self.lab_and_jacobian(n);
-        let mut r = sub(target, lab);
-        let mut cost = norm2(r);
+        let n = clamp_coefficients(start);
+        let (lab, jac) = self.lab_and_jacobian(n);
+        let r = sub(target, lab);
+        let mut at = Iterate {
+            n,
+            jac,
+            r,
+            cost: norm2(r),
+        };
+        // Take the step δ if it lowers the cost; returns whether it did.
+        let step = |at: &mut Iterate, delta: [f64; 3]| -> bool {
+            let n =
+                clamp_coefficients([at.n[0] + delta[0], at.n[1] + delta[1], at.n[2] + delta[2]]);
+            let (lab, jac) = self.lab_and_jacobian(n);
+            let r = sub(target, lab);
+            let cost = norm2(r);
+            let better = cost.is_finite() && cost < at.cost;
+            if better {
+                *at = Iterate { n, jac, r, cost };
+            }
+            better
+        };
         let mut mu = 1.0e-6;
         for _ in 0..MAX_ITERATIONS {
-            if cost.sqrt() < CONVERGED || !cost.is_finite() {
+            if at.cost.sqrt() < CONVERGED || !at.cost.is_finite() {
                 break;
             }
             // The system is square (3 coefficients, 3 Lab values): try the
@@ -509,22 +535,13 @@ impl Fitter {
             // normal equations square it (~1e8 → 1e16 for dark saturated
             // colours, where J's columns t², t, 1 are nearly parallel) and
             // stall there at ΔE ~ 1e-5.
-            if let Some(delta) = solve3(jac, r) {
-                let candidate =
-                    clamp_coefficients([n[0] + delta[0], n[1] + delta[1], n[2] + delta[2]]);
-                let (lab_c, jac_c) = self.lab_and_jacobian(candidate);
-                let r_c = sub(target, lab_c);
-                let cost_c = norm2(r_c);
-                if cost_c.is_finite() && cost_c < cost {
-                    n = candidate;
-                    lab = lab_c;
-                    jac = jac_c;
-                    r = r_c;
-                    cost = cost_c;
-                    continue;
-                }
+            if let Some(delta) = solve3(at.jac, at.r)
+                && step(&mut at, delta)
+            {
+                continue;
             }
             // Damped: normal equations (Jᵀ J + μ diag(Jᵀ J)) δ = Jᵀ r.
+            let (jac, r) = (at.jac, at.r);
             let mut jtj = [[0.0; 3]; 3];
             let mut jtr = [0.0; 3];
             for i in 0..3 {
@@ -539,24 +556,11 @@ impl Fitter {
                 for (i, row) in a.iter_mut().enumerate() {
                     row[i] += mu * jtj[i][i].max(1e-12);
                 }
-                let Some(delta) = solve3(a, jtr) else {
-                    mu = mu.max(1e-6) * 10.0;
-                    continue;
-                };
-                let candidate =
-                    clamp_coefficients([n[0] + delta[0], n[1] + delta[1], n[2] + delta[2]]);
-                let (lab_c, jac_c) = self.lab_and_jacobian(candidate);
-                let r_c = sub(target, lab_c);
-                let cost_c = norm2(r_c);
-                if cost_c.is_finite() && cost_c < cost {
-                    n = candidate;
-                    lab = lab_c;
-                    jac = jac_c;
-                    r = r_c;
-                    let gain = cost - cost_c;
-                    cost = cost_c;
+                if let Some(delta) = solve3(a, jtr)
+                    && step(&mut at, delta)
+                {
                     mu = (mu / 10.0).max(1e-12);
-                    improved = gain > 0.0;
+                    improved = true;
                     break;
                 }
                 mu = mu.max(1e-6) * 10.0;
@@ -565,8 +569,7 @@ impl Fitter {
                 break;
             }
         }
-        let _ = lab;
-        (n, cost.sqrt())
+        (at.n, at.cost.sqrt())
     }
 
     /// Fit linear `rgb` from `start` (None: a flat grey of the target's

@@ -1187,8 +1187,16 @@ impl Table {
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn spectra_avx2(&self, rgbs: &[[f32; 3]], t: &[f32], out: &mut [f32]) {
-        for (rgb, o) in rgbs.iter().zip(out.chunks_exact_mut(t.len())) {
-            let c = self.lookup_f32_with(*rgb, Kernel::Avx2);
+        // Software-pipelined: lookup i + 1 is prepared and its table lines
+        // prefetched before lookup i reads the table.
+        let mut next = rgbs.first().map(|rgb| self.prepare(*rgb));
+        for (i, o) in out.chunks_exact_mut(t.len()).enumerate() {
+            let Some(current) = next.take() else { break };
+            next = rgbs.get(i + 1).map(|rgb| self.prepare(*rgb));
+            if let Some(n) = &next {
+                n.prefetch();
+            }
+            let c = self.finish_f32(self.combine(current, Kernel::Avx2));
             // SAFETY: AVX2 + FMA (caller).
             unsafe { eval_normalised_avx2(c, t, o) };
         }
@@ -1196,7 +1204,13 @@ impl Table {
 
     #[inline(always)]
     fn lookup_f32_with(&self, rgb: [f32; 3], kernel: Kernel) -> [f32; 3] {
-        match self.interpolate(rgb, kernel) {
+        self.finish_f32(self.interpolate(rgb, kernel))
+    }
+
+    /// The normalised coefficients of an interpolation, in f32.
+    #[inline(always)]
+    fn finish_f32(&self, interpolated: Interpolated) -> [f32; 3] {
+        match interpolated {
             Interpolated::Black(l) => self.node(l, 0, 0, 0),
             Interpolated::Values { u, z } => {
                 let q = u.map(|v| {
@@ -1220,6 +1234,13 @@ impl Table {
     /// and interpolate R / z there with `kernel`.
     #[inline(always)]
     fn interpolate(&self, rgb: [f32; 3], kernel: Kernel) -> Interpolated {
+        self.combine(self.prepare(rgb), kernel)
+    }
+
+    /// Everything of a lookup before the table is read: the largest
+    /// channel, the interpolation weights and where the 16 runs are.
+    #[inline(always)]
+    fn prepare(&self, rgb: [f32; 3]) -> Prepared<'_> {
         let rgb = rgb.map(|v| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) });
         let [r, g, b] = rgb;
         let l = if r > g {
@@ -1231,19 +1252,58 @@ impl Table {
         };
         let z = rgb[l];
         if z <= 1e-10 {
-            return Interpolated::Black(l);
+            return Prepared::Black(l);
         }
         let (x, y) = (rgb[(l + 1) % 3] / z, rgb[(l + 2) % 3] / z);
         let (runs, flat) = tricubic_runs(self, l, x, y, z);
-        let u = match kernel {
-            // SAFETY: Kernel::Avx2 is only chosen where the CPU has AVX2 and
-            // FMA (Kernel::best); every run is inside `flat` (asserted by
-            // tricubic_runs).
-            #[cfg(target_arch = "x86_64")]
-            Kernel::Avx2 => unsafe { runs.combine_avx2(flat) },
-            _ => runs.combine(flat),
-        };
-        Interpolated::Values { u, z }
+        Prepared::Runs { runs, flat, z }
+    }
+
+    /// The table read and summed by `kernel`.
+    #[inline(always)]
+    fn combine(&self, prepared: Prepared<'_>, kernel: Kernel) -> Interpolated {
+        match prepared {
+            Prepared::Black(l) => Interpolated::Black(l),
+            Prepared::Runs { runs, flat, z } => {
+                let u = match kernel {
+                    // SAFETY: Kernel::Avx2 is only chosen where the CPU has
+                    // AVX2 and FMA (Kernel::best); every run is inside
+                    // `flat` (asserted by tricubic_runs).
+                    #[cfg(target_arch = "x86_64")]
+                    Kernel::Avx2 => unsafe { runs.combine_avx2(flat) },
+                    _ => runs.combine(flat),
+                };
+                Interpolated::Values { u, z }
+            }
+        }
+    }
+}
+
+/// A lookup up to the table read ([`Table::prepare`]).
+enum Prepared<'t> {
+    Black(usize),
+    Runs { runs: Runs, flat: &'t [f32], z: f32 },
+}
+
+impl Prepared<'_> {
+    /// Ask for the runs' cache lines (the batch path reads them one lookup
+    /// later, so the table's latency overlaps the previous lookup's work).
+    #[inline(always)]
+    fn prefetch(&self) {
+        #[cfg(target_arch = "x86_64")]
+        if let Prepared::Runs { runs, flat, .. } = self {
+            use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
+            for &o in &runs.offsets {
+                // A prefetch never faults; the offsets are inside `flat`.
+                let p = flat[o..o + 16].as_ptr();
+                // SAFETY: prefetching is a hint; `p` and `p + 15` point into
+                // `flat`, and SSE is part of x86_64.
+                unsafe {
+                    _mm_prefetch::<_MM_HINT_T0>(p.cast());
+                    _mm_prefetch::<_MM_HINT_T0>(p.add(15).cast());
+                }
+            }
+        }
     }
 }
 
@@ -1374,14 +1434,19 @@ impl Runs {
     unsafe fn combine_avx2(&self, flat: &[f32]) -> [f32; 3] {
         use std::arch::x86_64::*;
         let p = flat.as_ptr();
-        let (mut lo, mut hi) = (_mm256_setzero_ps(), _mm256_setzero_ps());
+        // Two accumulator pairs (even and odd runs): half the FMA
+        // dependency chain.
+        let mut acc = [_mm256_setzero_ps(); 4];
         for r in 0..16 {
             let w = _mm256_set1_ps(self.weights[r]);
             // SAFETY: offsets[r] + 16 ≤ flat.len() (caller).
             let q = unsafe { p.add(self.offsets[r]) };
-            lo = _mm256_fmadd_ps(w, unsafe { _mm256_loadu_ps(q) }, lo);
-            hi = _mm256_fmadd_ps(w, unsafe { _mm256_loadu_ps(q.add(8)) }, hi);
+            let k = 2 * (r & 1);
+            acc[k] = _mm256_fmadd_ps(w, unsafe { _mm256_loadu_ps(q) }, acc[k]);
+            acc[k + 1] = _mm256_fmadd_ps(w, unsafe { _mm256_loadu_ps(q.add(8)) }, acc[k + 1]);
         }
+        let lo = _mm256_add_ps(acc[0], acc[2]);
+        let hi = _mm256_add_ps(acc[1], acc[3]);
         let wx = |c: usize| _mm_set1_ps(self.wx[c]);
         let mut out = _mm_mul_ps(wx(0), _mm256_castps256_ps128(lo));
         out = _mm_fmadd_ps(wx(1), _mm256_extractf128_ps::<1>(lo), out);

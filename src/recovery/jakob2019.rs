@@ -1279,7 +1279,10 @@ impl Table {
     }
 }
 
-/// A lookup up to the table read ([`Table::prepare`]).
+/// A lookup up to the table read ([`Table::prepare`]).  Kept by value on
+/// the stack for one iteration: boxing the large variant would put an
+/// allocation in the per-texel loop.
+#[allow(clippy::large_enum_variant)]
 enum Prepared<'t> {
     Black(usize),
     Runs { runs: Runs, flat: &'t [f32], z: f32 },

@@ -1375,16 +1375,12 @@ fn tricubic_runs(table: &Table, l: usize, x: f32, y: f32, z: f32) -> (Runs, &[f3
     (runs, flat)
 }
 
-/// AVX2 + FMA present and not turned off by `PRISM_SIMD=scalar` (read once;
-/// the override can only lower the level, so tests can run both paths).
+/// AVX2 + FMA present and not turned off by `PRISM_SIMD` (see
+/// [`crate::simd::level`]: the override can only lower the level, so tests
+/// can run both paths).
 #[cfg(target_arch = "x86_64")]
 fn use_avx2() -> bool {
-    static LEVEL: OnceLock<bool> = OnceLock::new();
-    *LEVEL.get_or_init(|| {
-        std::env::var("PRISM_SIMD").as_deref() != Ok("scalar")
-            && std::arch::is_x86_feature_detected!("avx2")
-            && std::arch::is_x86_feature_detected!("fma")
-    })
+    crate::simd::level() >= crate::simd::Level::Avx2
 }
 
 /// The 16 runs of four nodes (× 4 values) of one tricubic lookup.

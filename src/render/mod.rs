@@ -6,5 +6,6 @@
 pub mod colour;
 pub mod frame;
 pub mod geometry;
+pub mod kernel;
 pub mod lighting;
 pub mod scene;

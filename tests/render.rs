@@ -475,3 +475,66 @@ fn hoisting_equals_the_per_wavelength_loop() {
         );
     }
 }
+
+/// Energy conservation per wavelength: diffuse + specular above 1 at some
+/// wavelength is a warning naming it (spectral) or the channel (rgb), and
+/// an error under `prism render --strict`.
+#[test]
+fn energy_conservation_is_checked_per_wavelength() {
+    let v = |mode: &str| {
+        json!({
+            "image": {"width": 8, "height": 8},
+            "camera": {"eye": [0, 0, 5], "center": [0, 0, 0], "ortho": [-1, 1, -1, 1, 0.1, 10]},
+            "materials": {
+                "hot": {"diffuse": {"wavelengths": [380, 600, 780], "values": [0.5, 0.9, 0.5]},
+                        "specular": [0.3, 0.3, 0.3]},
+                "fine": {"diffuse": [0.5, 0.5, 0.5], "specular": [0.4, 0.4, 0.4]}
+            },
+            "objects": [{"shape": "quad", "material": "hot"}],
+            "render": {"mode": mode, "wavelengths": 16}
+        })
+    };
+    let spectral = render(&scene(v("spectral")), &|_| {}).unwrap();
+    assert_eq!(spectral.energy.len(), 1, "{:?}", spectral.energy);
+    let e = &spectral.energy[0];
+    assert!(
+        e.starts_with("materials.hot: diffuse + specular = 1.18") && e.contains("592.5 nm"),
+        "{e}"
+    );
+    assert!(spectral.warnings.contains(e));
+    let rgb = render(&scene(v("rgb")), &|_| {}).unwrap();
+    assert!(
+        rgb.energy.len() == 1 && rgb.energy[0].contains(" at R "),
+        "{:?}",
+        rgb.energy
+    );
+
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("hot.json");
+    std::fs::write(&path, v("spectral").to_string()).unwrap();
+    let out = dir.path().join("hot.png");
+    let r = prism()
+        .args([
+            "render",
+            path.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            "--strict",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&r.stderr).contains("592.5 nm"));
+    assert!(!out.exists());
+    let r = prism()
+        .args([
+            "render",
+            path.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(r.status.success() && out.exists());
+    assert!(String::from_utf8_lossy(&r.stderr).contains("warning"));
+}

@@ -31,6 +31,10 @@ pub struct RenderArgs {
     /// Override the scene's render.wavelengths (spectral mode).
     #[arg(long)]
     pub wavelengths: Option<usize>,
+    /// Make a material whose diffuse + specular exceeds 1 at some channel
+    /// or wavelength an error (exit 1) instead of a warning.
+    #[arg(long)]
+    pub strict: bool,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug)]
@@ -109,6 +113,11 @@ pub fn run(a: RenderArgs) -> CliResult<()> {
         render(&scene, &progress).map_err(|e| CliError::data(format!("{shown}: {e}")))?;
     if let Some(b) = bar {
         b.finish_and_clear();
+    }
+    if a.strict
+        && let Some(e) = rendered.energy.first()
+    {
+        return Err(CliError::data(format!("{shown}: {e} (--strict)")));
     }
     for w in &rendered.warnings {
         eprintln!("prism: warning: {shown}: {w}");

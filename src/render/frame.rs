@@ -42,6 +42,11 @@ pub struct Frame {
 pub struct Rendered {
     pub frame: Frame,
     pub warnings: Vec<String>,
+    /// Materials whose diffuse + specular reflectance exceeds 1 on some
+    /// channel or wavelength (each names the worst one): they reflect more
+    /// than they receive.  Also among `warnings`; `prism render --strict`
+    /// makes them errors.
+    pub energy: Vec<String>,
 }
 
 /// How a pixel's colour is formed from lit channels.
@@ -454,12 +459,15 @@ fn load_obj(path: &Path, material: usize, to_eye: &DMat4) -> Result<Mesh, String
 }
 
 /// Resolve every scene colour on channels `C` with `resolve`.
+/// Resolve every scene colour on channels `C` with `resolve`; also the
+/// energy-conservation notes (see [`Rendered::energy`]), channel k named by
+/// `channel(k)`.
 fn lightings<C: Channels>(
     scene: &Scene,
     view: &DMat4,
     resolve: &mut dyn FnMut(&ColourSpec, Role, &str) -> Result<C, String>,
+    channel: &dyn Fn(usize) -> String,
 ) -> Result<(Vec<Lighting<C>>, Vec<String>), String> {
-    let black = resolve(&ColourSpec::Rgb([0.0; 3]), Role::Emission, "black")?;
     let lights = scene
         .lights
         .iter()
@@ -513,7 +521,6 @@ fn lightings<C: Channels>(
         local_viewer: scene.light_model.local_viewer,
         two_sided: scene.light_model.two_sided,
     };
-    let _ = black;
     let material = |m: &MaterialSpec,
                     path: &str,
                     resolve: &mut dyn FnMut(&ColourSpec, Role, &str) -> Result<C, String>|
@@ -534,11 +541,30 @@ fn lightings<C: Channels>(
         })
     };
     let mut out = Vec::new();
+    let mut energy = Vec::new();
+    let mut check = |m: &Material<C>, path: &str| {
+        let n = m.diffuse.channels();
+        let over = (0..n)
+            .map(|k| (k, m.diffuse.get(k) + m.specular.get(k)))
+            .filter(|(_, v)| *v > 1.0 + 1e-9)
+            .max_by(|a, b| a.1.total_cmp(&b.1));
+        if let Some((k, v)) = over {
+            energy.push(format!(
+                "{path}: diffuse + specular = {v:.4} > 1 at {} — it reflects more light than it receives",
+                channel(k)
+            ));
+        }
+    };
     for (name, m) in &scene.materials {
         let path = format!("materials.{name}");
         let front = material(m, &path, resolve)?;
+        check(&front, &path);
         let back = match &m.back {
-            Some(b) => material(b, &format!("{path}.back"), resolve)?,
+            Some(b) => {
+                let back = material(b, &format!("{path}.back"), resolve)?;
+                check(&back, &format!("{path}.back"));
+                back
+            }
             None => front.clone(),
         };
         out.push(
@@ -546,7 +572,7 @@ fn lightings<C: Channels>(
                 .map_err(|e| format!("{path}: {e}"))?,
         );
     }
-    Ok((out, Vec::new()))
+    Ok((out, energy))
 }
 
 fn geometry(
@@ -596,8 +622,10 @@ pub fn render(scene: &Scene, progress: &(dyn Fn(u64) + Sync)) -> Result<Rendered
             let mut resolve = |c: &ColourSpec, role: Role, path: &str| {
                 ctx.rgb(c, role, &base).map_err(|e| format!("{path}: {e}"))
             };
-            let (lightings, w) = lightings(scene, &camera.view, &mut resolve)?;
-            warnings.extend(w);
+            let names = ["R", "G", "B"];
+            let (lightings, energy) =
+                lightings(scene, &camera.view, &mut resolve, &|k| names[k].to_string())?;
+            warnings.extend(energy.iter().cloned());
             let background = match &scene.background {
                 Some(b) => ctx
                     .rgb(b, Role::Emission, &base)
@@ -612,7 +640,11 @@ pub fn render(scene: &Scene, progress: &(dyn Fn(u64) + Sync)) -> Result<Rendered
                 background.map(|v| v.clamp(0.0, 1.0)),
                 progress,
             )?;
-            Ok(Rendered { frame, warnings })
+            Ok(Rendered {
+                frame,
+                warnings,
+                energy,
+            })
         }
         Mode::Spectral => {
             let ctx = SpectralContext::new(scene.render.wavelengths, scene.render.upsampling)?;
@@ -627,7 +659,10 @@ pub fn render(scene: &Scene, progress: &(dyn Fn(u64) + Sync)) -> Result<Rendered
                 }
                 Ok(s)
             };
-            let (lightings, w) = lightings(scene, &camera.view, &mut resolve)?;
+            let shape = ctx.shape;
+            let (lightings, energy) = lightings(scene, &camera.view, &mut resolve, &|k| {
+                format!("{} nm", shape.wavelength(k))
+            })?;
             let background = match &scene.background {
                 Some(b) => ctx.xyz(
                     &ctx.samples(b, Role::Emission, &base)
@@ -636,7 +671,7 @@ pub fn render(scene: &Scene, progress: &(dyn Fn(u64) + Sync)) -> Result<Rendered
                 ),
                 None => [0.0; 3],
             };
-            warnings.extend(w);
+            warnings.extend(energy.iter().cloned());
             let out = SpectralOut::new(&ctx, &lightings, scene.render.hoist);
             let mut frame = render_with(scene, &camera, lightings, &out, background, progress)?;
             // XYZ (Y = 1 for white) → linear sRGB.
@@ -645,7 +680,11 @@ pub fn render(scene: &Scene, progress: &(dyn Fn(u64) + Sync)) -> Result<Rendered
                 let rgb = m * DVec3::new(p[0] as f64, p[1] as f64, p[2] as f64);
                 *p = [rgb.x as f32, rgb.y as f32, rgb.z as f32];
             }
-            Ok(Rendered { frame, warnings })
+            Ok(Rendered {
+                frame,
+                warnings,
+                energy,
+            })
         }
     }
 }

@@ -538,3 +538,79 @@ fn energy_conservation_is_checked_per_wavelength() {
     assert!(r.status.success() && out.exists());
     assert!(String::from_utf8_lossy(&r.stderr).contains("warning"));
 }
+
+/// Spectral OpenEXR (Fichet et al. 2021) out of the renderer and back
+/// through `prism color --image`: the same colours as the direct render (to
+/// one 8-bit code: the direct render hoists in f64, the EXR holds f32
+/// spectra), and the channels named by wavelength.
+#[test]
+fn spectral_exr_round_trip() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = "examples/scenes/readme.json";
+    let exr = dir.path().join("s.exr");
+    let png = dir.path().join("from_exr.png");
+    let direct = dir.path().join("direct.png");
+    let run = |args: &[&str]| {
+        let r = prism().args(args).output().unwrap();
+        assert!(
+            r.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&r.stderr)
+        );
+    };
+    run(&[
+        "render",
+        scene,
+        "-o",
+        exr.to_str().unwrap(),
+        "--spectral-exr",
+        "--width",
+        "96",
+        "--height",
+        "64",
+    ]);
+    run(&[
+        "color",
+        "--image",
+        exr.to_str().unwrap(),
+        "-o",
+        png.to_str().unwrap(),
+    ]);
+    run(&[
+        "render",
+        scene,
+        "-o",
+        direct.to_str().unwrap(),
+        "--width",
+        "96",
+        "--height",
+        "64",
+    ]);
+    let image = prism::spectra::fichet2021::read(&exr).unwrap();
+    assert_eq!(
+        (image.width, image.height, image.wavelengths.len()),
+        (96, 64, 32)
+    );
+    assert_eq!(image.wavelengths[0], 386.25);
+    let a = image::open(&png).unwrap().to_rgb8();
+    let b = image::open(&direct).unwrap().to_rgb8();
+    let worst = a
+        .as_raw()
+        .iter()
+        .zip(b.as_raw())
+        .map(|(x, y)| x.abs_diff(*y))
+        .max()
+        .unwrap();
+    assert!(worst <= 1, "max 8-bit difference {worst}");
+    // Wrong uses are usage errors.
+    let r = prism()
+        .args(["render", scene, "-o", "x.png", "--spectral-exr"])
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(2));
+    let r = prism()
+        .args(["color", "--image", exr.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(2));
+}

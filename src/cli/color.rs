@@ -104,6 +104,10 @@ impl Needs {
 }
 
 pub fn run(a: ColorArgs) -> CliResult<()> {
+    if let Some(image) = &a.image {
+        let out = a.output.as_deref().expect("clap requires -o with --image");
+        return super::image::run(image, out);
+    }
     if a.illuminant.is_some() && !a.reflectance {
         return Err(CliError::usage(
             "--illuminant applies to --reflectance only (emission spectra are their own light)",

@@ -8,6 +8,7 @@
 
 mod color;
 mod convert;
+mod image;
 mod input;
 mod output;
 mod plot;
@@ -178,12 +179,17 @@ WHITES AND ADAPTATION:\n  \
     wavelength are relative to it and no adaptation is applied.")]
 struct ColorArgs {
     /// Spectrum files, '-' for stdin, or built-in names (see INPUTS below).
-    #[arg(required_unless_present = "rows", value_name = "FILE|NAME")]
+    #[arg(required_unless_present_any = ["rows", "image"], value_name = "FILE|NAME")]
     inputs: Vec<String>,
     /// Read FILE ('-': stdin) in the transposed layout for large batches: a header row of
     /// wavelengths (optionally after a name column), one spectrum per row; streamed.
     #[arg(long, value_name = "FILE", conflicts_with = "inputs")]
     rows: Option<String>,
+    /// A spectral OpenEXR (Fichet et al. 2021: emissive channels S0.<λ>nm)
+    /// → an image of its colours: `-o out.png` (sRGB) or `-o out.exr` (linear
+    /// sRGB), XYZ in the renderer's units (radiance relative to D65, Y = 1).
+    #[arg(long, value_name = "FILE.exr", conflicts_with_all = ["inputs", "rows"], requires = "output")]
+    image: Option<PathBuf>,
     /// Treat the spectra as reflectance/transmittance factors (default: emission).
     #[arg(long)]
     reflectance: bool,

@@ -35,6 +35,11 @@ pub struct RenderArgs {
     /// or wavelength an error (exit 1) instead of a warning.
     #[arg(long)]
     pub strict: bool,
+    /// Write the per-wavelength radiance as a spectral OpenEXR (Fichet et
+    /// al. 2021 layout, channels S0.<λ>nm) instead of RGB; needs a .exr
+    /// output, spectral mode and phong shading.
+    #[arg(long)]
+    pub spectral_exr: bool,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug)]
@@ -101,6 +106,19 @@ pub fn run(a: RenderArgs) -> CliResult<()> {
     scene
         .validate()
         .map_err(|e| CliError::data(format!("{shown}: {e}")))?;
+    if a.spectral_exr {
+        if ext.as_deref() != Some("exr") {
+            return Err(CliError::usage(
+                "--spectral-exr writes OpenEXR: the output must end in .exr",
+            ));
+        }
+        scene.render.mode = Mode::Spectral;
+        let image = prism::render::frame::render_spectra(&scene, &|_| {})
+            .map_err(|e| CliError::data(format!("{shown}: {e}")))?;
+        return output::write_atomic(&a.output, |tmp| {
+            prism::spectra::fichet2021::write(tmp, &image).map_err(CliError::data)
+        });
+    }
     let rows = scene.image.height as u64;
     let bar = (std::io::stderr().is_terminal() && rows * scene.image.width as u64 > 1 << 20)
         .then(|| indicatif::ProgressBar::new(rows));

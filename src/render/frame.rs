@@ -860,3 +860,77 @@ impl Frame {
         }
     }
 }
+
+/// A spectral render kept per wavelength: each pixel's emitted spectrum
+/// (the lighting equation at each of the render's wavelengths, unclamped,
+/// in the emission units of [`super::colour`]), for a spectral OpenEXR
+/// ([`crate::spectra::fichet2021`]).  Phong shading only: the other modes
+/// interpolate colours, not spectra.
+pub fn render_spectra(
+    scene: &Scene,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Result<crate::spectra::fichet2021::SpectralImage, String> {
+    if scene.render.mode != Mode::Spectral || scene.render.shading != Shading::Phong {
+        return Err("a spectral image needs render.mode \"spectral\" and shading \"phong\"".into());
+    }
+    let camera = Camera::new(scene);
+    let base = scene.base_dir.clone();
+    let ctx = SpectralContext::new(scene.render.wavelengths, scene.render.upsampling)?;
+    let mut resolve = |c: &ColourSpec, role: Role, path: &str| {
+        ctx.samples(c, role, &base)
+            .map(|s| s.0)
+            .map_err(|e| format!("{path}: {e}"))
+    };
+    let shape = ctx.shape;
+    let (lightings, _) = lightings(scene, &camera.view, &mut resolve, &|k| {
+        format!("{} nm", shape.wavelength(k))
+    })?;
+    let n = shape.len();
+    let background = match &scene.background {
+        Some(b) => {
+            ctx.samples(b, Role::Emission, &base)
+                .map_err(|e| format!("background: {e}"))?
+                .0
+        }
+        None => vec![0.0; n],
+    };
+    let (meshes, spheres) = geometry(scene, &camera.view, true)?;
+    let world = World {
+        meshes,
+        spheres,
+        lightings,
+        shadows: scene.render.shadows,
+    };
+    let (w, h) = (camera.width as usize, camera.height as usize);
+    let mut values = vec![0.0f32; w * h * n];
+    values
+        .par_chunks_mut(w * n)
+        .enumerate()
+        .for_each(|(j, row)| {
+            for (i, px) in row.chunks_exact_mut(n).enumerate() {
+                let (o, d, t0, t1) = camera.ray(i as u32, j as u32);
+                let Some(hit) = world.hit(o, d, t0, t1) else {
+                    for (p, b) in px.iter_mut().zip(&background) {
+                        *p = *b as f32;
+                    }
+                    continue;
+                };
+                let face = if hit.front { Face::Front } else { Face::Back };
+                let lighting = &world.lightings[hit.material];
+                let (count, f, back) = world.factors(lighting, hit.point, hit.normal, face);
+                let material = if back {
+                    &lighting.back
+                } else {
+                    &lighting.front
+                };
+                lighting.shade_into(material, &f[..count], |k, v| px[k] = v as f32);
+            }
+            progress(1);
+        });
+    Ok(crate::spectra::fichet2021::SpectralImage {
+        width: w,
+        height: h,
+        wavelengths: (0..n).map(|k| shape.wavelength(k)).collect(),
+        values,
+    })
+}

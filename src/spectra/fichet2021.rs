@@ -1,0 +1,175 @@
+//! Spectral images in OpenEXR: the layout of Fichet, Pacanowski & Wilkie,
+//! *An OpenEXR Layout for Spectral Images*, JCGT 10(3), 2021.
+//!
+//! An emissive spectral image stores one f32 channel per wavelength, named
+//! `S0.<wavelength>nm` with the decimal comma of the paper
+//! (`S0.550,000000nm`: Stokes component 0, i.e. unpolarised radiance), and
+//! the header attributes `spectralLayoutVersion = "1.0"` and
+//! `emissiveUnits = "W.m^-2.sr^-1"`.  [`write`] writes that; [`read`] reads
+//! it back (also a `.` as decimal point and the `Hz`-free wavelength units
+//! nm, um, mm, m), ignoring other channels.
+
+use std::path::Path;
+
+use exr::prelude::*;
+
+/// A spectral image: `values[(y · width + x) · n + k]` is the radiance at
+/// pixel (x, y) (top row first) and `wavelengths[k]` nm.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpectralImage {
+    pub width: usize,
+    pub height: usize,
+    pub wavelengths: Vec<f64>,
+    pub values: Vec<f32>,
+}
+
+impl SpectralImage {
+    /// Pixel (x, y)'s spectrum.
+    pub fn pixel(&self, x: usize, y: usize) -> &[f32] {
+        let n = self.wavelengths.len();
+        let i = (y * self.width + x) * n;
+        &self.values[i..i + n]
+    }
+}
+
+/// The channel name of `nm`: `S0.550,000000nm`.
+pub fn channel_name(nm: f64) -> String {
+    format!("S0.{}nm", format!("{nm:.6}").replace('.', ","))
+}
+
+/// The wavelength (nm) an emissive channel name gives, or None for any
+/// other channel.
+pub fn parse_channel_name(name: &str) -> Option<f64> {
+    let rest = name.strip_prefix("S0.")?;
+    let (number, scale) = [("nm", 1.0), ("um", 1e3), ("mm", 1e6), ("m", 1e9)]
+        .iter()
+        .find_map(|(unit, scale)| rest.strip_suffix(unit).map(|n| (n, *scale)))?;
+    let v: f64 = number.replace(',', ".").parse().ok()?;
+    (v.is_finite() && v > 0.0).then_some(v * scale)
+}
+
+/// Write `image` as an emissive spectral EXR (f32, one channel per
+/// wavelength).
+pub fn write(path: &Path, image: &SpectralImage) -> std::result::Result<(), String> {
+    let n = image.wavelengths.len();
+    if n == 0 || image.values.len() != image.width * image.height * n {
+        return Err(format!(
+            "spectral image: {} values for {}×{} pixels × {n} wavelengths",
+            image.values.len(),
+            image.width,
+            image.height
+        ));
+    }
+    let mut names: Vec<String> = image.wavelengths.iter().map(|&l| channel_name(l)).collect();
+    names.sort();
+    names.dedup();
+    if names.len() != n {
+        return Err("spectral image: two wavelengths share a channel name".into());
+    }
+    let channels: SmallVec<[AnyChannel<FlatSamples>; 4]> = image
+        .wavelengths
+        .iter()
+        .enumerate()
+        .map(|(k, &l)| {
+            let samples: Vec<f32> = image.values.iter().skip(k).step_by(n).copied().collect();
+            AnyChannel::new(channel_name(l).as_str(), FlatSamples::F32(samples))
+        })
+        .collect();
+    let mut attributes = LayerAttributes::default();
+    attributes.other.insert(
+        Text::from("spectralLayoutVersion"),
+        AttributeValue::Text(Text::from("1.0")),
+    );
+    attributes.other.insert(
+        Text::from("emissiveUnits"),
+        AttributeValue::Text(Text::from("W.m^-2.sr^-1")),
+    );
+    let layer = Layer::new(
+        (image.width, image.height),
+        attributes,
+        Encoding::FAST_LOSSLESS,
+        AnyChannels::sort(channels),
+    );
+    Image::from_layer(layer)
+        .write()
+        .to_file(path)
+        .map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Read the emissive spectral channels of an EXR's first layer.
+pub fn read(path: &Path) -> std::result::Result<SpectralImage, String> {
+    let shown = path.display();
+    let image = read_first_flat_layer_from_file(path).map_err(|e| format!("{shown}: {e}"))?;
+    let layer = &image.layer_data;
+    let (width, height) = (layer.size.width(), layer.size.height());
+    let mut channels: Vec<(f64, &FlatSamples)> = layer
+        .channel_data
+        .list
+        .iter()
+        .filter_map(|c| parse_channel_name(&c.name.to_string()).map(|l| (l, &c.sample_data)))
+        .collect();
+    if channels.is_empty() {
+        return Err(format!(
+            "{shown}: no emissive spectral channels (expected names like S0.550,000000nm, Fichet et al. 2021)"
+        ));
+    }
+    channels.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let n = channels.len();
+    let mut values = vec![0.0f32; width * height * n];
+    for (k, (_, samples)) in channels.iter().enumerate() {
+        for (i, v) in samples.values_as_f32().enumerate() {
+            values[i * n + k] = v;
+        }
+    }
+    if let Some(v) = values.iter().find(|v| !v.is_finite()) {
+        return Err(format!(
+            "{shown}: a spectral value is {v}; values must be finite"
+        ));
+    }
+    Ok(SpectralImage {
+        width,
+        height,
+        wavelengths: channels.iter().map(|c| c.0).collect(),
+        values,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn channel_names_follow_the_layout() {
+        assert_eq!(channel_name(550.0), "S0.550,000000nm");
+        assert_eq!(channel_name(386.25), "S0.386,250000nm");
+        assert_eq!(parse_channel_name("S0.550,000000nm"), Some(550.0));
+        assert_eq!(parse_channel_name("S0.0.55um"), Some(550.0));
+        assert_eq!(parse_channel_name("R"), None);
+        assert_eq!(parse_channel_name("S1.550,000000nm"), None);
+        assert_eq!(parse_channel_name("S0.-3nm"), None);
+    }
+
+    #[test]
+    fn write_then_read_is_exact() {
+        let (w, h) = (5, 3);
+        let wavelengths: Vec<f64> = (0..7).map(|k| 400.0 + 50.0 * k as f64).collect();
+        let values: Vec<f32> = (0..w * h * 7)
+            .map(|i| (i as f32 * 0.37).sin().abs())
+            .collect();
+        let image = SpectralImage {
+            width: w,
+            height: h,
+            wavelengths,
+            values,
+        };
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("s.exr");
+        write(&path, &image).unwrap();
+        assert_eq!(read(&path).unwrap(), image);
+        let bad = SpectralImage {
+            values: vec![0.0; 3],
+            ..image
+        };
+        assert!(write(&path, &bad).is_err());
+    }
+}

@@ -450,6 +450,7 @@ fn hoisting_equals_the_per_wavelength_loop() {
     let mut v: Value = serde_json::from_str(&text).unwrap();
     v["image"] = json!({"width": 96, "height": 64});
     v["light_model"]["two_sided"] = json!(true);
+    v["render"]["wavelengths"] = json!(32);
     for shading in ["phong", "gouraud"] {
         v["render"]["shading"] = json!(shading);
         let mut frame = |hoist: bool| {
@@ -568,6 +569,8 @@ fn spectral_exr_round_trip() {
         "96",
         "--height",
         "64",
+        "--wavelengths",
+        "32",
     ]);
     run(&[
         "color",
@@ -585,6 +588,8 @@ fn spectral_exr_round_trip() {
         "96",
         "--height",
         "64",
+        "--wavelengths",
+        "32",
     ]);
     let image = prism::spectra::fichet2021::read(&exr).unwrap();
     assert_eq!(
@@ -613,4 +618,110 @@ fn spectral_exr_round_trip() {
         .output()
         .unwrap();
     assert_eq!(r.status.code(), Some(2));
+}
+
+/// Review findings, fixed: wireframe edges are clipped (a huge quad
+/// finishes at once and a floor reaching behind the camera still draws),
+/// a flat quad is one colour, two-sided wireframe takes the back colours,
+/// and oversized colours are errors at their own path.
+#[test]
+fn wireframe_clipping_flat_quads_and_colour_bounds() {
+    let base = |objects: Value, shading: &str| {
+        json!({
+            "image": {"width": 64, "height": 48},
+            "camera": {"eye": [0, 1, 0], "center": [0, 0.5, -10], "perspective": {"fovy": 60, "near": 0.1, "far": 100}},
+            "light_model": {"two_sided": true, "ambient": [0, 0, 0]},
+            "lights": [{"position": [1.5, 1.5, 1, 1]}],
+            "materials": {"m": {"diffuse": [0, 0.8, 0], "ambient": [0, 0, 0], "back": {"diffuse": [0.8, 0, 0], "ambient": [0, 0, 0]}}},
+            "objects": objects,
+            "render": {"shading": shading}
+        })
+    };
+    let lit = |f: &Frame| {
+        f.pixels
+            .iter()
+            .filter(|p| p.iter().any(|c| *c > 0.0))
+            .count()
+    };
+    // A quad of side 2e12 in wireframe: clipped, so it returns promptly.
+    let huge = base(
+        json!([{"shape": "quad", "material": "m", "transform": {"scale": [1e12, 1e12, 1]}}]),
+        "wireframe",
+    );
+    render(&scene(huge), &|_| {}).unwrap();
+    // A floor under the camera, reaching behind it, its right edge in
+    // view: that edge is clipped at the near plane, not dropped.
+    let floor =
+        json!([{"shape": "quad", "material": "m", "transform": {"rotate": [-90, 1, 0, 0]}}]);
+    let mut v = base(floor.clone(), "wireframe");
+    v["camera"] = json!({"eye": [0.95, 0.5, 0], "center": [0.95, 0.3, -5], "perspective": {"fovy": 60, "near": 0.1, "far": 100}});
+    let wire = render(&scene(v), &|_| {}).unwrap().frame;
+    assert!(lit(&wire) > 20, "{} wireframe pixels", lit(&wire));
+    // A flat-shaded quad is one colour (both triangles provoke from vertex 3).
+    let mut v = base(
+        json!([{"shape": "quad", "material": "m", "transform": {"translate": [0, 0.5, -3]}}]),
+        "flat",
+    );
+    v["camera"] = json!({"eye": [0, 0.5, 0], "center": [0, 0.5, -3], "ortho": [-1.5, 1.5, -1.5, 1.5, 0.1, 10]});
+    let f = render(&scene(v.clone()), &|_| {}).unwrap().frame;
+    let mut colours: Vec<[u32; 3]> = f
+        .pixels
+        .iter()
+        .filter(|p| p[1] > 0.0)
+        .map(|p| p.map(|c| c.to_bits()))
+        .collect();
+    colours.sort();
+    colours.dedup();
+    assert_eq!(colours.len(), 1, "{colours:?}");
+    // Seen from behind, two-sided: the wireframe has the back (red) colour.
+    v["objects"][0]["transform"]["rotate"] = json!([180, 0, 1, 0]);
+    v["render"]["shading"] = json!("wireframe");
+    let f = render(&scene(v), &|_| {}).unwrap().frame;
+    assert!(f.pixels.iter().any(|p| p[0] > 0.0) && f.pixels.iter().all(|p| p[1] == 0.0));
+    // Colours beyond ±1e9: an error at the light's path, not NaN pixels.
+    let mut v = base(floor, "phong");
+    v["lights"][0]["diffuse"] = json!([1e300, 1e300, 1e300]);
+    let e = render(&scene(v), &|_| {}).unwrap_err();
+    assert!(e.starts_with("lights[0].diffuse: a value is"), "{e}");
+}
+
+/// `render.wavelengths: "auto"` (the default) hoists on 1 nm bins: within
+/// ΔE2000 0.5 (issue 7's bound; measured ~1e-4) of a 1 nm per-wavelength
+/// render on the spectral example scenes, and `--explain` says so.
+#[test]
+fn auto_wavelengths_match_a_1_nm_render() {
+    use prism::difference::{ParametricFactors, delta_e_cie2000};
+    use prism::models::cie_lab::xyz_to_lab;
+    let srgb = prism::render::colour::srgb();
+    for name in ["illuminant_A", "illuminant_FL11", "readme"] {
+        let text = std::fs::read_to_string(format!("examples/scenes/{name}.json")).unwrap();
+        let mut v: Value = serde_json::from_str(&text).unwrap();
+        v["image"] = json!({"width": 80, "height": 60});
+        v["render"]["wavelengths"] = json!("auto");
+        let auto = render(&scene_in(&v), &|_| {}).unwrap().frame;
+        v["render"]["wavelengths"] = json!(400);
+        v["render"]["hoist"] = json!(false);
+        let reference = render(&scene_in(&v), &|_| {}).unwrap().frame;
+        let white = [0.95047, 1.0, 1.08883];
+        let lab = |p: &[f32; 3]| xyz_to_lab(srgb.rgb_to_xyz(p.map(f64::from)), white);
+        let worst = auto
+            .pixels
+            .iter()
+            .zip(&reference.pixels)
+            .map(|(a, b)| delta_e_cie2000(lab(a), lab(b), ParametricFactors::REFERENCE))
+            .fold(0.0f64, f64::max);
+        assert!(worst <= 0.5, "{name}: ΔE2000 {worst}");
+    }
+    let r = prism()
+        .args(["render", "examples/scenes/readme.json", "-o"])
+        .arg(std::env::temp_dir().join("prism-explain.png"))
+        .args(["--explain", "--width", "16", "--height", "12"])
+        .output()
+        .unwrap();
+    let e = String::from_utf8_lossy(&r.stderr);
+    assert!(r.status.success() && e.contains("400 bins, hoisted"), "{e}");
+}
+
+fn scene_in(v: &Value) -> Scene {
+    Scene::from_json(&v.to_string(), Path::new("examples/scenes")).unwrap_or_else(|e| panic!("{e}"))
 }

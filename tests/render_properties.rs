@@ -29,7 +29,7 @@ proptest! {
         cutoff in prop_oneof![Just(180.0), -10.0f64..100.0],
         exponent in -5.0f64..140.0,
         shininess in -5.0f64..140.0,
-        colour in prop::array::uniform3(-2.0f64..1e4),
+        colour in prop::array::uniform3(prop_oneof![-2.0f64..1e4, -1e300f64..1e300]),
         mode in prop::sample::select(vec!["rgb", "spectral"]),
         shading in prop::sample::select(vec!["phong", "gouraud", "flat", "wireframe"]),
         two_sided: bool,
@@ -49,13 +49,15 @@ proptest! {
             "render": {"mode": mode, "shading": shading, "wavelengths": 8, "shadows": true}
         });
         match Scene::from_json(&v.to_string(), Path::new(".")) {
-            Ok(scene) => {
-                let r = render(&scene, &|_| {});
-                prop_assert!(r.is_ok(), "{:?}", r.err());
-                for p in r.unwrap().frame.pixels {
-                    prop_assert!(p.iter().all(|c| c.is_finite()), "{p:?}");
+            Ok(scene) => match render(&scene, &|_| {}) {
+                Ok(r) => {
+                    for p in r.frame.pixels {
+                        prop_assert!(p.iter().all(|c| c.is_finite()), "{p:?}");
+                    }
                 }
-            }
+                // Values too large to light with (colours beyond ±1e9).
+                Err(e) => prop_assert!(e.starts_with("lights[0].diffuse: a value is"), "{e}"),
+            },
             Err(e) => {
                 prop_assert!(e.path.starts_with("lights[0].") || e.path.starts_with("materials.m."), "{e}");
             }

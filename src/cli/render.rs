@@ -40,6 +40,10 @@ pub struct RenderArgs {
     /// output, spectral mode and phong shading.
     #[arg(long)]
     pub spectral_exr: bool,
+    /// Print what a spectral render will do (wavelength count, hoisting)
+    /// and why, on stderr.
+    #[arg(long)]
+    pub explain: bool,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug)]
@@ -101,7 +105,7 @@ pub fn run(a: RenderArgs) -> CliResult<()> {
         scene.image.height = h;
     }
     if let Some(n) = a.wavelengths {
-        scene.render.wavelengths = n;
+        scene.render.wavelengths = prism::render::scene::Wavelengths::Count(n);
     }
     scene
         .validate()
@@ -118,6 +122,30 @@ pub fn run(a: RenderArgs) -> CliResult<()> {
         return output::write_atomic(&a.output, |tmp| {
             prism::spectra::fichet2021::write(tmp, &image).map_err(CliError::data)
         });
+    }
+    if a.explain {
+        if scene.render.mode == Mode::Spectral {
+            let plan = prism::render::frame::spectral_plan(&scene);
+            let predicted = plan
+                .predicted_delta_e
+                .map_or("not predicted".to_string(), |e| {
+                    format!("predicted ΔE2000 vs 1 nm: {e}")
+                });
+            eprintln!(
+                "prism: explain: {} bins, {}; {predicted}: {}",
+                plan.bins,
+                if plan.hoisted {
+                    "hoisted"
+                } else {
+                    "per wavelength"
+                },
+                plan.reason
+            );
+        } else {
+            eprintln!(
+                "prism: explain: rgb mode: three channels, clamped per channel as fixed-function GL"
+            );
+        }
     }
     let rows = scene.image.height as u64;
     let bar = (std::io::stderr().is_terminal() && rows * scene.image.width as u64 > 1 << 20)

@@ -22,7 +22,8 @@ use super::lighting::{
     Channels, Face, Light, LightFactors, LightModel, LightSpace, Lighting, MAX_LIGHTS, Material,
 };
 use super::scene::{
-    ColourSpec, MaterialSpec, Mode, Scene, Shading, Shape, Space, default_material_colour,
+    ColourSpec, MaterialSpec, Mode, Scene, Shading, Shape, Space, Wavelengths,
+    default_material_colour,
 };
 
 /// A rendered image: per pixel, linear RGB (row-major, top row first):
@@ -360,6 +361,23 @@ impl Camera {
         }
     }
 
+    /// The visible depths −z: [near, far].
+    fn depth_range(&self) -> (f64, f64) {
+        match self.projection {
+            Projection::Perspective { near, far, .. } => (near, far),
+            Projection::Ortho([.., n, f]) => (n, f),
+        }
+    }
+
+    /// Whether a triangle with winding normal `n` through eye-space point
+    /// `p` faces the viewer (counter-clockwise on screen: GL's front).
+    fn faces_viewer(&self, n: DVec3, p: DVec3) -> bool {
+        match self.projection {
+            Projection::Perspective { .. } => n.dot(-p) > 0.0,
+            Projection::Ortho(_) => n.z > 0.0,
+        }
+    }
+
     /// Pixel coordinates (continuous, pixel centres at +½) and depth of an
     /// eye-space point; None behind the near plane.
     fn project(&self, p: DVec3) -> Option<(f64, f64, f64)> {
@@ -368,7 +386,8 @@ impl Camera {
             Projection::Perspective {
                 right, top, near, ..
             } => {
-                if -p.z < near {
+                // (A hair below near passes: clipped points land on it.)
+                if -p.z < near * (1.0 - 1e-12) {
                     return None;
                 }
                 let (x, y) = (p.x * near / -p.z, p.y * near / -p.z);
@@ -459,6 +478,23 @@ fn load_obj(path: &Path, material: usize, to_eye: &DMat4) -> Result<Mesh, String
 }
 
 /// Resolve every scene colour on channels `C` with `resolve`.
+/// Largest |value| of a resolved colour or spectrum: keeps every product
+/// of the lighting equation (≤ 8 lights, attenuation ≤ 1e12) far from f64
+/// overflow, so no finite scene renders NaN or ∞.
+pub const MAX_COLOUR: f64 = 1e9;
+
+fn check_magnitude(values: &[f64], path: &str) -> Result<(), String> {
+    match values
+        .iter()
+        .find(|v| !v.is_finite() || v.abs() > MAX_COLOUR)
+    {
+        Some(v) => Err(format!(
+            "{path}: a value is {v:e}; colours and spectra (times their scale) must be finite and within ±{MAX_COLOUR:e}"
+        )),
+        None => Ok(()),
+    }
+}
+
 /// Resolve every scene colour on channels `C` with `resolve`; also the
 /// energy-conservation notes (see [`Rendered::energy`]), channel k named by
 /// `channel(k)`.
@@ -607,6 +643,13 @@ fn geometry(
                 );
             }
         }
+        let total: u64 = meshes.iter().map(|m| m.triangles.len() as u64).sum();
+        if total > super::scene::MAX_TRIANGLES {
+            return Err(format!(
+                "objects[{i}]: the scene has more than {} triangles",
+                super::scene::MAX_TRIANGLES
+            ));
+        }
     }
     Ok((meshes, spheres))
 }
@@ -620,7 +663,11 @@ pub fn render(scene: &Scene, progress: &(dyn Fn(u64) + Sync)) -> Result<Rendered
         Mode::Rgb => {
             let ctx = RgbContext::new()?;
             let mut resolve = |c: &ColourSpec, role: Role, path: &str| {
-                ctx.rgb(c, role, &base).map_err(|e| format!("{path}: {e}"))
+                let v = ctx
+                    .rgb(c, role, &base)
+                    .map_err(|e| format!("{path}: {e}"))?;
+                check_magnitude(&v, path)?;
+                Ok(v)
             };
             let names = ["R", "G", "B"];
             let (lightings, energy) =
@@ -632,6 +679,7 @@ pub fn render(scene: &Scene, progress: &(dyn Fn(u64) + Sync)) -> Result<Rendered
                     .map_err(|e| format!("background: {e}"))?,
                 None => [0.0; 3],
             };
+            check_magnitude(&background, "background")?;
             let frame = render_with(
                 scene,
                 &camera,
@@ -647,12 +695,14 @@ pub fn render(scene: &Scene, progress: &(dyn Fn(u64) + Sync)) -> Result<Rendered
             })
         }
         Mode::Spectral => {
-            let ctx = SpectralContext::new(scene.render.wavelengths, scene.render.upsampling)?;
+            let plan = spectral_plan(scene);
+            let ctx = SpectralContext::new(plan.bins, scene.render.upsampling)?;
             let mut resolve = |c: &ColourSpec, role: Role, path: &str| {
                 let (s, de) = ctx
                     .samples(c, role, &base)
                     .map_err(|e| format!("{path}: {e}"))?;
-                if de > 0.01 && path != "black" {
+                check_magnitude(&s, path)?;
+                if de > 0.01 {
                     warnings.push(format!(
                         "{path}: the RGB upsampling misses by ΔE2000 {de:.3}"
                     ));
@@ -671,8 +721,9 @@ pub fn render(scene: &Scene, progress: &(dyn Fn(u64) + Sync)) -> Result<Rendered
                 ),
                 None => [0.0; 3],
             };
+            check_magnitude(&background, "background")?;
             warnings.extend(energy.iter().cloned());
-            let out = SpectralOut::new(&ctx, &lightings, scene.render.hoist);
+            let out = SpectralOut::new(&ctx, &lightings, plan.hoisted);
             let mut frame = render_with(scene, &camera, lightings, &out, background, progress)?;
             // XYZ (Y = 1 for white) → linear sRGB.
             let m = srgb().matrix_xyz_to_rgb();
@@ -760,7 +811,10 @@ fn render_with<C: Channels + Send + Sync, O: Output<C = C>>(
 }
 
 /// Every mesh edge as a 1-pixel line (DDA), colours and depth interpolated
-/// along it, nearest line wins; front colours (a line has no facing).
+/// along it, nearest line wins; each edge in its triangle's colours (front
+/// or back, as two-sided lighting picks for a GL_LINE polygon).  Edges are
+/// clipped to the near and far planes in eye space, then to the viewport,
+/// so no edge costs more than W + H steps.
 fn draw_wireframe(
     camera: &Camera,
     meshes: &[Mesh],
@@ -768,40 +822,89 @@ fn draw_wireframe(
     pixels: &mut [[f32; 3]],
 ) {
     let (w, h) = (camera.width as i64, camera.height as i64);
+    let (near, far) = camera.depth_range();
     let mut depth = vec![f64::INFINITY; pixels.len()];
     for (mesh, col) in meshes.iter().zip(colours) {
-        let mut edges: Vec<(u32, u32)> = mesh
-            .triangles
-            .iter()
-            .flat_map(|t| [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])])
-            .map(|(a, b)| (a.min(b), a.max(b)))
-            .collect();
+        let mut edges: Vec<(u32, u32, bool)> = Vec::with_capacity(3 * mesh.triangles.len());
+        for (ti, t) in mesh.triangles.iter().enumerate() {
+            let back = !camera.faces_viewer(mesh.face_normal(ti), mesh.positions[t[0] as usize]);
+            for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
+                edges.push((a.min(b), a.max(b), back));
+            }
+        }
         edges.sort_unstable();
         edges.dedup();
-        for (a, b) in edges {
-            let (Some(pa), Some(pb)) = (
-                camera.project(mesh.positions[a as usize]),
-                camera.project(mesh.positions[b as usize]),
-            ) else {
+        for (a, b, back) in edges {
+            let side = &col[back as usize];
+            let (pa, pb) = (mesh.positions[a as usize], mesh.positions[b as usize]);
+            // Eye-space clip to near ≤ −z ≤ far: the parameter range kept.
+            let (da, db) = (-pa.z, -pb.z);
+            let (mut s0, mut s1) = (0.0f64, 1.0f64);
+            for (bound, keep_above) in [(near, true), (far, false)] {
+                let (fa, fb) = if keep_above {
+                    (da - bound, db - bound)
+                } else {
+                    (bound - da, bound - db)
+                };
+                if fa < 0.0 && fb < 0.0 {
+                    s1 = -1.0;
+                } else if fa < 0.0 {
+                    s0 = s0.max(fa / (fa - fb));
+                } else if fb < 0.0 {
+                    s1 = s1.min(fa / (fa - fb));
+                }
+            }
+            if s0 > s1 {
+                continue;
+            }
+            let at = |s: f64| pa + (pb - pa) * s;
+            let colour = |s: f64| {
+                let (ca, cb) = (side[a as usize], side[b as usize]);
+                [0, 1, 2].map(|c| ca[c] + (cb[c] - ca[c]) * s)
+            };
+            let (Some(qa), Some(qb)) = (camera.project(at(s0)), camera.project(at(s1))) else {
                 continue;
             };
-            let (ca, cb) = (col[0][a as usize], col[0][b as usize]);
-            let steps = (pb.0 - pa.0).abs().max((pb.1 - pa.1).abs()).ceil().max(1.0) as i64;
-            for s in 0..=steps {
-                let f = s as f64 / steps as f64;
-                let (x, y, z) = (
-                    pa.0 + (pb.0 - pa.0) * f,
-                    pa.1 + (pb.1 - pa.1) * f,
-                    pa.2 + (pb.2 - pa.2) * f,
-                );
+            let (ca, cb) = (colour(s0), colour(s1));
+            // Viewport clip (Liang–Barsky) of the screen segment.
+            let (dx, dy) = (qb.0 - qa.0, qb.1 - qa.1);
+            let (mut u0, mut u1) = (0.0f64, 1.0f64);
+            let mut visible = true;
+            for (p, q) in [
+                (-dx, qa.0),
+                (dx, w as f64 - qa.0),
+                (-dy, qa.1),
+                (dy, h as f64 - qa.1),
+            ] {
+                if p == 0.0 {
+                    if q < 0.0 {
+                        visible = false;
+                    }
+                } else {
+                    let r = q / p;
+                    if p < 0.0 {
+                        u0 = u0.max(r);
+                    } else {
+                        u1 = u1.min(r);
+                    }
+                }
+            }
+            if !visible || u0 > u1 || !(u0.is_finite() && u1.is_finite()) {
+                continue;
+            }
+            let steps =
+                ((dx * (u1 - u0)).abs().max((dy * (u1 - u0)).abs()).ceil() as i64).clamp(1, w + h);
+            for k in 0..=steps {
+                let f = u0 + (u1 - u0) * k as f64 / steps as f64;
+                let (x, y, z) = (qa.0 + dx * f, qa.1 + dy * f, qa.2 + (qb.2 - qa.2) * f);
                 let (i, j) = (x.floor() as i64, y.floor() as i64);
                 if i < 0 || j < 0 || i >= w || j >= h {
                     continue;
                 }
-                let k = (j * w + i) as usize;
-                if z < depth[k] {
-                    depth[k] = z;
-                    pixels[k] = [0, 1, 2].map(|c| (ca[c] + (cb[c] - ca[c]) * f) as f32);
+                let idx = (j * w + i) as usize;
+                if z < depth[idx] {
+                    depth[idx] = z;
+                    pixels[idx] = [0, 1, 2].map(|c| (ca[c] + (cb[c] - ca[c]) * f) as f32);
                 }
             }
         }
@@ -875,11 +978,20 @@ pub fn render_spectra(
     }
     let camera = Camera::new(scene);
     let base = scene.base_dir.clone();
-    let ctx = SpectralContext::new(scene.render.wavelengths, scene.render.upsampling)?;
+    // A spectral image stores every bin: "auto" means 5 nm here (81
+    // channels), not the 1 nm a hoisted render folds away.
+    let bins = match scene.render.wavelengths {
+        Wavelengths::Auto => 81,
+        Wavelengths::Count(n) => n,
+    };
+    let ctx = SpectralContext::new(bins, scene.render.upsampling)?;
     let mut resolve = |c: &ColourSpec, role: Role, path: &str| {
-        ctx.samples(c, role, &base)
+        let s = ctx
+            .samples(c, role, &base)
             .map(|s| s.0)
-            .map_err(|e| format!("{path}: {e}"))
+            .map_err(|e| format!("{path}: {e}"))?;
+        check_magnitude(&s, path)?;
+        Ok(s)
     };
     let shape = ctx.shape;
     let (lightings, _) = lightings(scene, &camera.view, &mut resolve, &|k| {
@@ -933,4 +1045,58 @@ pub fn render_spectra(
         wavelengths: (0..n).map(|k| shape.wavelength(k)).collect(),
         values,
     })
+}
+
+/// What a spectral render does and why ([`spectral_plan`]; `prism render
+/// --explain` prints it).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpectralPlan {
+    /// Bins over 380–780 nm.
+    pub bins: usize,
+    /// Whether the channel loop is folded into XYZ.
+    pub hoisted: bool,
+    /// ΔE2000 predicted against a 1 nm per-wavelength render (None: not
+    /// predicted — a fixed count the scene asked for).
+    pub predicted_delta_e: Option<f64>,
+    pub reason: String,
+}
+
+/// The cheapest representation that is exact enough: with every
+/// material's spectra constant over its surface and only local lighting
+/// (all that prism's scenes hold today), hoisting is exact and its cost per
+/// pixel does not depend on the wavelength count, so `"auto"` hoists on
+/// 400 bins (1 nm) — the 1 nm render itself, to rounding, at the cost of a
+/// few multiply-adds per light and pixel.  With `"hoist": false`, `"auto"`
+/// takes 81 bins (5 nm, ASTM E308's practice).  A number is taken as given.
+pub fn spectral_plan(scene: &Scene) -> SpectralPlan {
+    match (scene.render.wavelengths, scene.render.hoist) {
+        (Wavelengths::Auto, true) => SpectralPlan {
+            bins: 400,
+            hoisted: true,
+            predicted_delta_e: Some(0.0),
+            reason: "every material's spectra are constant over its surface and all lighting is \
+                     local, so each (material, light, term) product folds into XYZ exactly: 400 \
+                     bins (1 nm) at no per-pixel cost; equal to a 1 nm render to rounding"
+                .into(),
+        },
+        (Wavelengths::Auto, false) => SpectralPlan {
+            bins: 81,
+            hoisted: false,
+            predicted_delta_e: None,
+            reason: "hoisting turned off: the per-wavelength loop on 81 bins (5 nm)".into(),
+        },
+        (Wavelengths::Count(n), hoisted) => SpectralPlan {
+            bins: n,
+            hoisted,
+            predicted_delta_e: None,
+            reason: format!(
+                "{n} bins as the scene asks{}",
+                if hoisted {
+                    ", hoisted (exact on those bins)"
+                } else {
+                    ", per-wavelength loop"
+                }
+            ),
+        },
+    }
 }

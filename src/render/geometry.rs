@@ -78,10 +78,12 @@ impl Mesh {
     pub fn quad(material: usize, to_eye: &DMat4) -> Mesh {
         let p = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
             .map(|(x, y)| DVec3::new(x, y, 0.0));
+        // Both triangles end on vertex 3, so flat shading colours the quad
+        // as one, as GL_QUADS does (its provoking vertex is the last).
         Mesh::new(
             &p,
             &[DVec3::Z; 4],
-            vec![[0, 1, 2], [0, 2, 3]],
+            vec![[0, 1, 3], [1, 2, 3]],
             material,
             to_eye,
         )
@@ -107,8 +109,8 @@ impl Mesh {
                     positions.push(n + u * a + v * b);
                     normals.push(n);
                 }
-                triangles.push([base, base + 1, base + 2]);
-                triangles.push([base, base + 2, base + 3]);
+                triangles.push([base, base + 1, base + 3]);
+                triangles.push([base + 1, base + 2, base + 3]);
             }
         }
         Mesh::new(&positions, &normals, triangles, material, to_eye)

@@ -31,6 +31,11 @@ use glam::{DMat4, DVec3, DVec4};
 
 use crate::error::{Error, Result};
 
+/// Largest attenuation factor 1 / (k_c + k_l d + k_q d²) used: beyond it
+/// (a light with k_c ≈ 0 at the point itself) the light would overflow
+/// the sum instead of lighting it.
+pub const MAX_ATTENUATION: f64 = 1e12;
+
 /// At most this many lights (GL_MAX_LIGHTS in fixed-function GL).
 pub const MAX_LIGHTS: usize = 8;
 
@@ -312,7 +317,12 @@ pub fn light_factors<C>(
         let d = to_light.length();
         let [kc, kl, kq] = light.attenuation;
         let den = kc + kl * d + kq * d * d;
-        let att = if den > 0.0 { 1.0 / den } else { 0.0 };
+        // Capped at 1e12 (k_c ≈ 0 at d ≈ 0): a finite light stays finite.
+        let att = if den > 0.0 {
+            (1.0 / den).min(MAX_ATTENUATION)
+        } else {
+            0.0
+        };
         (normalize_or_zero(to_light), att)
     };
     let spot = if light.spot_cutoff == 180.0 {

@@ -36,6 +36,10 @@ fn err(path: impl Into<String>, message: impl Into<String>) -> SceneError {
 pub const MAX_IMAGE_SIDE: u32 = 16384;
 pub const MAX_PIXELS: u64 = 16384 * 16384;
 
+/// Most triangles a scene may tessellate to (spheres' 2 · slices · stacks,
+/// quads, boxes, OBJ faces): ~1.5 GB of vertex data and BVH.
+pub const MAX_TRIANGLES: u64 = 1 << 24;
+
 /// Most wavelengths a spectral render takes.
 pub const MAX_WAVELENGTHS: usize = 471;
 
@@ -255,10 +259,11 @@ pub struct RenderSpec {
     pub shading: Shading,
     #[serde(default)]
     pub shadows: bool,
-    /// Wavelengths of a spectral render: bins over 380–780 nm, sampled at
-    /// their centres.
-    #[serde(default = "default_wavelengths")]
-    pub wavelengths: usize,
+    /// Wavelengths of a spectral render: `"auto"` (default; see
+    /// [`crate::render::frame::spectral_plan`]) or a number of equal bins
+    /// over 380–780 nm, sampled at their centres.
+    #[serde(default)]
+    pub wavelengths: Wavelengths,
     #[serde(default)]
     pub upsampling: Upsampling,
     /// Spectral mode: fold each (material, light, term) product into XYZ
@@ -273,8 +278,29 @@ fn yes() -> bool {
     true
 }
 
-fn default_wavelengths() -> usize {
-    32
+/// `render.wavelengths`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Wavelengths {
+    /// The cheapest representation that is exact enough for the scene.
+    #[default]
+    Auto,
+    /// This many bins.
+    Count(usize),
+}
+
+impl<'de> Deserialize<'de> for Wavelengths {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let v = Value::deserialize(d)?;
+        if v.as_str() == Some("auto") {
+            return Ok(Wavelengths::Auto);
+        }
+        match v.as_u64() {
+            Some(n) => Ok(Wavelengths::Count(n.min(usize::MAX as u64) as usize)),
+            None => Err(de::Error::custom(format!(
+                "expected \"auto\" or a whole number of wavelengths (1–{MAX_WAVELENGTHS}); got {v}"
+            ))),
+        }
+    }
 }
 
 impl Default for RenderSpec {
@@ -283,7 +309,7 @@ impl Default for RenderSpec {
             mode: Mode::Rgb,
             shading: Shading::Phong,
             shadows: false,
-            wavelengths: default_wavelengths(),
+            wavelengths: Wavelengths::Auto,
             upsampling: Upsampling::Jakob2019,
             hoist: true,
         }
@@ -580,8 +606,21 @@ impl Scene {
                 }
             }
         }
+        let mut triangles = 0u64;
         for (i, o) in self.objects.iter().enumerate() {
             let p = |k: &str| format!("objects[{i}].{k}");
+            triangles += match o.shape {
+                Shape::Sphere => 2 * o.slices.unwrap_or(32) as u64 * o.stacks.unwrap_or(16) as u64,
+                Shape::Quad => 2,
+                Shape::Box => 12,
+                Shape::Mesh => 0, // counted when the file is read
+            };
+            if triangles > MAX_TRIANGLES {
+                return Err(err(
+                    p("slices"),
+                    format!("the scene would tessellate to more than {MAX_TRIANGLES} triangles"),
+                ));
+            }
             if !self.materials.contains_key(&o.material) {
                 let known: Vec<_> = self.materials.keys().cloned().collect();
                 return Err(err(
@@ -616,8 +655,10 @@ impl Scene {
                 return Err(err(p("transform"), "must be finite and invertible"));
             }
         }
-        let w = self.render.wavelengths;
-        if self.render.mode == Mode::Spectral && !(1..=MAX_WAVELENGTHS).contains(&w) {
+        if let Wavelengths::Count(w) = self.render.wavelengths
+            && self.render.mode == Mode::Spectral
+            && !(1..=MAX_WAVELENGTHS).contains(&w)
+        {
             return Err(err(
                 "render.wavelengths",
                 format!("{w} is outside [1, {MAX_WAVELENGTHS}]"),

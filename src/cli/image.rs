@@ -11,16 +11,7 @@ use prism::spectra::fichet2021;
 use super::{CliError, CliResult, output};
 
 pub fn run(input: &Path, out: &Path) -> CliResult<()> {
-    let ext = out
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase);
-    if !matches!(ext.as_deref(), Some("png" | "exr")) {
-        return Err(CliError::usage(format!(
-            "output '{}': expected a .png or .exr file name",
-            out.display()
-        )));
-    }
+    output::image_extension(out)?;
     let image = fichet2021::read(input).map_err(CliError::data)?;
     let w = weights_for(&image.wavelengths);
     let m = srgb().matrix_xyz_to_rgb();

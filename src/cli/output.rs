@@ -342,6 +342,22 @@ pub fn write_atomic(path: &Path, write: impl FnOnce(&Path) -> CliResult<()>) -> 
     Ok(())
 }
 
+/// The image format an output path asks for: "png" or "exr" (lower case),
+/// else a usage error.
+pub fn image_extension(path: &Path) -> CliResult<String> {
+    match path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+    {
+        Some(e) if e == "png" || e == "exr" => Ok(e),
+        _ => Err(CliError::usage(format!(
+            "output '{}': expected a .png or .exr file name",
+            path.display()
+        ))),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::push_f64;

@@ -61,17 +61,7 @@ pub enum ShadingArg {
 }
 
 pub fn run(a: RenderArgs) -> CliResult<()> {
-    let ext = a
-        .output
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase);
-    if !matches!(ext.as_deref(), Some("png" | "exr")) {
-        return Err(CliError::usage(format!(
-            "output '{}': expected a .png or .exr file name",
-            a.output.display()
-        )));
-    }
+    let ext = output::image_extension(&a.output)?;
     for (v, what) in [(a.width, "--width"), (a.height, "--height")] {
         if let Some(v) = v
             && !(1..=MAX_IMAGE_SIDE).contains(&v)
@@ -111,7 +101,7 @@ pub fn run(a: RenderArgs) -> CliResult<()> {
         .validate()
         .map_err(|e| CliError::data(format!("{shown}: {e}")))?;
     if a.spectral_exr {
-        if ext.as_deref() != Some("exr") {
+        if ext != "exr" {
             return Err(CliError::usage(
                 "--spectral-exr writes OpenEXR: the output must end in .exr",
             ));

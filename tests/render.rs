@@ -306,6 +306,18 @@ fn prism() -> Command {
     Command::new(env!("CARGO_BIN_EXE_prism"))
 }
 
+/// `prism render SCENE -o OUT EXTRA…`.
+fn render_cli(scene: &Path, out: &Path, extra: &[&str]) -> std::process::Output {
+    prism()
+        .arg("render")
+        .arg(scene)
+        .arg("-o")
+        .arg(out)
+        .args(extra)
+        .output()
+        .unwrap()
+}
+
 #[test]
 fn cli_render_errors_and_atomic_output() {
     let dir = tempfile::tempdir().unwrap();
@@ -313,15 +325,7 @@ fn cli_render_errors_and_atomic_output() {
     let path = dir.path().join("s.json");
     std::fs::write(&path, good.to_string()).unwrap();
     let out = dir.path().join("out.png");
-    let ok = prism()
-        .args([
-            "render",
-            path.to_str().unwrap(),
-            "-o",
-            out.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
+    let ok = render_cli(&path, &out, &[]);
     assert!(
         ok.status.success(),
         "{}",
@@ -329,30 +333,14 @@ fn cli_render_errors_and_atomic_output() {
     );
     assert!(out.exists());
     let exr = dir.path().join("out.exr");
-    let ok = prism()
-        .args([
-            "render",
-            path.to_str().unwrap(),
-            "-o",
-            exr.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
+    let ok = render_cli(&path, &exr, &[]);
     assert!(ok.status.success() && exr.exists());
 
     let mut bad = good.clone();
     bad["lights"][0]["spot_cutoff"] = json!(120);
     std::fs::write(&path, bad.to_string()).unwrap();
     let target = dir.path().join("bad.png");
-    let r = prism()
-        .args([
-            "render",
-            path.to_str().unwrap(),
-            "-o",
-            target.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
+    let r = render_cli(&path, &target, &[]);
     assert_eq!(r.status.code(), Some(1));
     let e = String::from_utf8_lossy(&r.stderr);
     assert!(
@@ -514,28 +502,11 @@ fn energy_conservation_is_checked_per_wavelength() {
     let path = dir.path().join("hot.json");
     std::fs::write(&path, v("spectral").to_string()).unwrap();
     let out = dir.path().join("hot.png");
-    let r = prism()
-        .args([
-            "render",
-            path.to_str().unwrap(),
-            "-o",
-            out.to_str().unwrap(),
-            "--strict",
-        ])
-        .output()
-        .unwrap();
+    let r = render_cli(&path, &out, &["--strict"]);
     assert_eq!(r.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&r.stderr).contains("592.5 nm"));
     assert!(!out.exists());
-    let r = prism()
-        .args([
-            "render",
-            path.to_str().unwrap(),
-            "-o",
-            out.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
+    let r = render_cli(&path, &out, &[]);
     assert!(r.status.success() && out.exists());
     assert!(String::from_utf8_lossy(&r.stderr).contains("warning"));
 }
@@ -559,19 +530,16 @@ fn spectral_exr_round_trip() {
             String::from_utf8_lossy(&r.stderr)
         );
     };
-    run(&[
-        "render",
-        scene,
-        "-o",
-        exr.to_str().unwrap(),
-        "--spectral-exr",
-        "--width",
-        "96",
-        "--height",
-        "64",
-        "--wavelengths",
-        "32",
-    ]);
+    let size = ["--width", "96", "--height", "64", "--wavelengths", "32"];
+    let render_to = |out: &Path, extra: &[&str]| {
+        run(&[
+            &["render", scene, "-o", out.to_str().unwrap()][..],
+            &size,
+            extra,
+        ]
+        .concat())
+    };
+    render_to(&exr, &["--spectral-exr"]);
     run(&[
         "color",
         "--image",
@@ -579,18 +547,7 @@ fn spectral_exr_round_trip() {
         "-o",
         png.to_str().unwrap(),
     ]);
-    run(&[
-        "render",
-        scene,
-        "-o",
-        direct.to_str().unwrap(),
-        "--width",
-        "96",
-        "--height",
-        "64",
-        "--wavelengths",
-        "32",
-    ]);
+    render_to(&direct, &[]);
     let image = prism::spectra::fichet2021::read(&exr).unwrap();
     assert_eq!(
         (image.width, image.height, image.wavelengths.len()),

@@ -153,3 +153,24 @@ pub enum Error {
 
 /// Result alias for prism's library.
 pub type Result<T> = std::result::Result<T, Error>;
+
+impl Error {
+    /// `Ok(())` if `ok`, else [`Error::OutOfDomain`] naming `what`, the
+    /// `expected` domain and the offending `value`.
+    pub(crate) fn domain(
+        ok: bool,
+        what: &'static str,
+        expected: &'static str,
+        value: f64,
+    ) -> Result<()> {
+        if ok {
+            Ok(())
+        } else {
+            Err(Error::OutOfDomain {
+                what,
+                expected,
+                value,
+            })
+        }
+    }
+}

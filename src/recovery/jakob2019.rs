@@ -883,18 +883,25 @@ fn hermite_weights(d: f32, t0: f32, t1: f32, k: usize, n: usize) -> ([f32; 4], [
     )
 }
 
-/// S⁻¹(u) = (2u − 1) / (2 √(u (1 − u))), clamped to ±1e7.
-#[inline(always)]
-fn sigmoid_inverse(u: f64) -> f64 {
-    let q = u * (1.0 - u);
-    if q > 0.0 {
-        ((u - 0.5) / q.sqrt()).clamp(-1.0e7, 1.0e7)
-    } else if u >= 0.5 {
-        1.0e7
-    } else {
-        -1.0e7
-    }
+/// S⁻¹(u) = (2u − 1) / (2 √(u (1 − u))), clamped to ±1e7; one body for
+/// the f64 lookup and the f32 per-texel path.
+macro_rules! sigmoid_inverse {
+    ($name:ident, $t:ty) => {
+        #[inline(always)]
+        fn $name(u: $t) -> $t {
+            let q = u * (1.0 - u);
+            if q > 0.0 {
+                ((u - 0.5) / q.sqrt()).clamp(-1.0e7, 1.0e7)
+            } else if u >= 0.5 {
+                1.0e7
+            } else {
+                -1.0e7
+            }
+        }
+    };
 }
+sigmoid_inverse!(sigmoid_inverse, f64);
+sigmoid_inverse!(sigmoid_inverse_f32, f32);
 
 fn smoothstep(x: f64) -> f64 {
     x * x * (3.0 - 2.0 * x)
@@ -1213,17 +1220,7 @@ impl Table {
         match interpolated {
             Interpolated::Black(l) => self.node(l, 0, 0, 0),
             Interpolated::Values { u, z } => {
-                let q = u.map(|v| {
-                    let v = v * z;
-                    let d = v * (1.0 - v);
-                    if d > 0.0 {
-                        ((v - 0.5) / d.sqrt()).clamp(-1.0e7, 1.0e7)
-                    } else if v >= 0.5 {
-                        1.0e7
-                    } else {
-                        -1.0e7
-                    }
-                });
+                let q = u.map(|v| sigmoid_inverse_f32(v * z));
                 let m = &self.inverse_f32;
                 [0, 1, 2].map(|r| m[r][0] * q[0] + m[r][1] * q[1] + m[r][2] * q[2])
             }

@@ -138,18 +138,6 @@ impl Channels for Vec<f64> {
     }
 }
 
-fn check(ok: bool, what: &'static str, expected: &'static str, value: f64) -> Result<()> {
-    if ok {
-        Ok(())
-    } else {
-        Err(Error::OutOfDomain {
-            what,
-            expected,
-            value,
-        })
-    }
-}
-
 fn finite3(v: DVec3) -> bool {
     v.is_finite()
 }
@@ -185,14 +173,14 @@ impl<C: Channels> Light<C> {
     /// [0, 90] ∪ {180}, attenuation ≥ 0; also finite position and direction.
     pub fn validate(&self) -> Result<()> {
         let e = self.spot_exponent;
-        check(
+        Error::domain(
             (0.0..=128.0).contains(&e),
             "spot_exponent",
             "in [0, 128]",
             e,
         )?;
         let c = self.spot_cutoff;
-        check(
+        Error::domain(
             (0.0..=90.0).contains(&c) || c == 180.0,
             "spot_cutoff",
             "in [0, 90] or 180",
@@ -203,15 +191,15 @@ impl<C: Channels> Light<C> {
             "linear_attenuation",
             "quadratic_attenuation",
         ]) {
-            check(*k >= 0.0 && k.is_finite(), name, "a finite number ≥ 0", *k)?;
+            Error::domain(*k >= 0.0 && k.is_finite(), name, "a finite number ≥ 0", *k)?;
         }
-        check(
+        Error::domain(
             self.position.is_finite(),
             "light position",
             "finite",
             f64::NAN,
         )?;
-        check(
+        Error::domain(
             finite3(self.spot_direction),
             "spot_direction",
             "finite",
@@ -258,7 +246,7 @@ impl<C: Channels> Material<C> {
     /// Shininess in [0, 128] (GL_INVALID_VALUE otherwise).
     pub fn validate(&self) -> Result<()> {
         let s = self.shininess;
-        check((0.0..=128.0).contains(&s), "shininess", "in [0, 128]", s)
+        Error::domain((0.0..=128.0).contains(&s), "shininess", "in [0, 128]", s)
     }
 }
 
@@ -415,7 +403,7 @@ impl<C: Channels> Lighting<C> {
         back: Material<C>,
         view: &DMat4,
     ) -> Result<Self> {
-        check(
+        Error::domain(
             lights.len() <= MAX_LIGHTS,
             "number of lights",
             "at most 8 (GL_MAX_LIGHTS)",
@@ -425,7 +413,7 @@ impl<C: Channels> Lighting<C> {
         let colours_ok = |c: &C| c.channels() == n && (0..n).all(|i| c.get(i).is_finite());
         for light in lights {
             light.validate()?;
-            check(
+            Error::domain(
                 [&light.ambient, &light.diffuse, &light.specular]
                     .into_iter()
                     .all(colours_ok),
@@ -436,7 +424,7 @@ impl<C: Channels> Lighting<C> {
         }
         for m in [&front, &back] {
             m.validate()?;
-            check(
+            Error::domain(
                 [&m.ambient, &m.diffuse, &m.specular, &m.emission]
                     .into_iter()
                     .all(colours_ok),
@@ -445,7 +433,7 @@ impl<C: Channels> Lighting<C> {
                 n as f64,
             )?;
         }
-        check(
+        Error::domain(
             colours_ok(&model.ambient),
             "scene ambient",
             "finite",

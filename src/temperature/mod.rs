@@ -86,13 +86,5 @@ pub(crate) fn check_range(
     lo: f64,
     hi: f64,
 ) -> Result<()> {
-    if value >= lo && value <= hi {
-        Ok(())
-    } else {
-        Err(Error::OutOfDomain {
-            what,
-            expected,
-            value,
-        })
-    }
+    Error::domain(value >= lo && value <= hi, what, expected, value)
 }

@@ -18,7 +18,7 @@ use rayon::prelude::*;
 
 use super::colour::{RgbContext, Role, SpectralContext, srgb};
 use super::dielectric::LINE_D;
-use super::geometry::{Exact, ExactKind, Hit, Mesh};
+use super::geometry::{Exact, ExactKind, Fan, Hit, Mesh};
 use super::lighting::{
     Channels, Face, Light, LightFactors, LightModel, LightSpace, Lighting, MAX_LIGHTS, Material,
 };
@@ -253,6 +253,18 @@ pub(super) struct World<C> {
 
 impl<C: Channels> World<C> {
     pub fn hit(&self, o: DVec3, d: DVec3, t_min: f64, t_max: f64) -> Option<Hit> {
+        self.hit_among(o, d, (t_min, t_max), 0..self.exact.len())
+    }
+
+    /// [`hit`](Self::hit) with only the exact shapes `exact` (indices)
+    /// tested: those a [`Fan`] of rays around this one may meet.
+    pub fn hit_among(
+        &self,
+        o: DVec3,
+        d: DVec3,
+        (t_min, t_max): (f64, f64),
+        exact: impl IntoIterator<Item = usize>,
+    ) -> Option<Hit> {
         let mut best: Option<Hit> = None;
         let mut far = t_max;
         for (i, m) in self.meshes.iter().enumerate() {
@@ -263,8 +275,8 @@ impl<C: Channels> World<C> {
         }
         // The exact shapes' hit is built once, for the nearest.
         let mut nearest = None;
-        for (i, s) in self.exact.iter().enumerate() {
-            if let Some(c) = s.crossing(o, d, t_min, far) {
+        for i in exact {
+            if let Some(c) = self.exact[i].crossing(o, d, t_min, far) {
                 far = c.0;
                 nearest = Some((i, c));
             }
@@ -467,6 +479,15 @@ impl Camera {
                 f,
             ),
         }
+    }
+
+    /// The rays through pixels i₀ and i₁ of row j and every one between.
+    fn fan(&self, i0: u32, i1: u32, j: u32) -> Fan {
+        let edge = |i| {
+            let (o, d, _, _) = self.ray(i, j);
+            (o, d)
+        };
+        Fan::new(edge(i0), edge(i1))
     }
 
     /// The visible depths −z: [near, far].
@@ -953,6 +974,11 @@ pub fn render(scene: &Scene, progress: &(dyn Fn(u64) + Sync)) -> Result<Rendered
     }
 }
 
+/// Pixels of a row that share one list of the exact shapes they may hit
+/// ([`Fan`]): short enough that a small shape is tested only near where
+/// it is seen, long enough that the list costs little per pixel.
+const SPAN: usize = 8;
+
 fn render_with<C: Channels + Send + Sync, O: Output<C = C>>(
     scene: &Scene,
     camera: &Camera,
@@ -997,39 +1023,52 @@ fn render_with<C: Channels + Send + Sync, O: Output<C = C>>(
             .par_chunks_mut(w as usize)
             .enumerate()
             .for_each(|(j, row)| {
-                for (i, px) in row.iter_mut().enumerate() {
-                    let (o, d, t0, t1) = camera.ray(i as u32, j as u32);
+                let j = j as u32;
+                let mut near: Vec<usize> = Vec::with_capacity(world.exact.len());
+                let mut hits: [Option<Hit>; SPAN] = [None; SPAN];
+                for (s, span) in row.chunks_mut(SPAN).enumerate() {
+                    let i0 = (s * SPAN) as u32;
                     if let Some(tracer) = &tracer {
-                        let c = tracer.pixel(
-                            o,
-                            d,
-                            (t0, t1),
-                            j as u64 * w as u64 + i as u64,
-                            scene.render.samples,
-                        );
-                        *px = c.map(|v| v as f32);
+                        for (i, px) in (i0..).zip(span.iter_mut()) {
+                            let (o, d, t0, t1) = camera.ray(i, j);
+                            let pixel = u64::from(j) * u64::from(w) + u64::from(i);
+                            let c = tracer.pixel(o, d, (t0, t1), pixel, scene.render.samples);
+                            *px = c.map(|v| v as f32);
+                        }
                         continue;
                     }
-                    let Some(hit) = world.hit(o, d, t0, t1) else {
-                        continue;
-                    };
-                    let face = if hit.front { Face::Front } else { Face::Back };
-                    let c = match (shading, hit.triangle) {
-                        (Shading::Phong, _) | (_, None) => {
-                            world.lit(out, hit.material, hit.point, hit.normal, face)
-                        }
-                        (_, Some((mi, ti, u, v))) => {
-                            let side = &per_vertex[mi][(face == Face::Back) as usize];
-                            let [a, b, c] =
-                                world.meshes[mi].triangles[ti].map(|x| side[x as usize]);
-                            if shading == Shading::Flat {
-                                c // the provoking vertex: the triangle's last
-                            } else {
-                                [0, 1, 2].map(|k| a[k] * (1.0 - u - v) + b[k] * u + c[k] * v)
+                    // Visibility for the whole span, then its shading: two
+                    // short loops of independent pixels overlap in the CPU
+                    // where one long chain per pixel would wait on itself.
+                    near.clear();
+                    let fan = camera.fan(i0, i0 + span.len() as u32 - 1, j);
+                    near.extend((0..world.exact.len()).filter(|&k| world.exact[k].may_meet(&fan)));
+                    for (i, hit) in (i0..).zip(hits.iter_mut().take(span.len())) {
+                        let (o, d, t0, t1) = camera.ray(i, j);
+                        *hit = world.hit_among(o, d, (t0, t1), near.iter().copied());
+                    }
+                    for (px, hit) in span.iter_mut().zip(&hits) {
+                        let Some(hit) = hit else {
+                            continue;
+                        };
+                        let face = if hit.front { Face::Front } else { Face::Back };
+                        let c = match (shading, hit.triangle) {
+                            (Shading::Phong, _) | (_, None) => {
+                                world.lit(out, hit.material, hit.point, hit.normal, face)
                             }
-                        }
-                    };
-                    *px = c.map(|v| v as f32);
+                            (_, Some((mi, ti, u, v))) => {
+                                let side = &per_vertex[mi][(face == Face::Back) as usize];
+                                let [a, b, c] =
+                                    world.meshes[mi].triangles[ti].map(|x| side[x as usize]);
+                                if shading == Shading::Flat {
+                                    c // the provoking vertex: the triangle's last
+                                } else {
+                                    [0, 1, 2].map(|k| a[k] * (1.0 - u - v) + b[k] * u + c[k] * v)
+                                }
+                            }
+                        };
+                        *px = c.map(|v| v as f32);
+                    }
                 }
                 progress(1);
             });

@@ -303,8 +303,8 @@ impl<C: Channels> World<C> {
         n: DVec3,
         face: Face,
     ) -> (usize, [LightFactors; MAX_LIGHTS], bool) {
-        let (material, n_lit) = lighting.side(n, face);
-        let mut f = lighting.factors(material, p, n_lit);
+        let (side, n_lit) = lighting.side(n, face);
+        let mut f = lighting.factors(side, p, n_lit);
         if self.shadows {
             let eps = 1e-7 * (1.0 + p.length());
             let origin = p + n_lit * eps;

@@ -294,7 +294,7 @@ fn length(v: DVec3) -> f64 {
 fn normalize_or_zero(v: DVec3) -> DVec3 {
     let l2 = v.length_squared();
     if l2.is_finite() && l2 > 1e-290 {
-        return v / l2.sqrt();
+        return v * l2.sqrt().recip();
     }
     let len = length(v);
     if len > 0.0 && len.is_finite() {
@@ -320,7 +320,8 @@ pub fn light_factors<C>(
     shininess: f64,
     local_viewer: bool,
 ) -> LightFactors {
-    factors_towards(light, p, n, shininess, viewer(p, local_viewer))
+    let v = viewer(p, local_viewer);
+    factors_towards(light, &LightGeometry::of(light), (p, n, v), shininess, true)
 }
 
 /// V: towards the eye from `p` (local viewer), or +z.
@@ -332,20 +333,76 @@ fn viewer(p: DVec3, local_viewer: bool) -> DVec3 {
     }
 }
 
+/// What the equation needs of a light at every point, worked out once
+/// per light rather than per point.
+#[derive(Debug, Clone, Copy)]
+struct LightGeometry {
+    /// Positional: the point (x, y, z)/w; directional: the unit direction
+    /// (x, y, z)/|(x, y, z)|.
+    at: DVec3,
+    positional: bool,
+    /// A spot light's cos(cutoff) and unit direction.
+    spot: Option<(f64, DVec3)>,
+}
+
+impl LightGeometry {
+    fn of<C>(light: &Light<C>) -> LightGeometry {
+        let w = light.position.w;
+        let p = light.position.truncate();
+        LightGeometry {
+            at: if w == 0.0 {
+                normalize_or_zero(p)
+            } else {
+                p / w
+            },
+            positional: w != 0.0,
+            spot: (light.spot_cutoff != 180.0).then(|| {
+                (
+                    light.spot_cutoff.to_radians().cos(),
+                    normalize_or_zero(light.spot_direction),
+                )
+            }),
+        }
+    }
+}
+
+/// x^s for x in [0, 1] and s in [0, 128]: by squaring when s is a whole
+/// number, as GL exponents mostly are (at most 14 multiplications, within
+/// a few ulp of `powf`), else `powf`.  0⁰ = 1 either way, as the spec has
+/// it.
+#[inline]
+fn pow_unit(x: f64, s: f64) -> f64 {
+    if !(s.fract() == 0.0 && (0.0..=128.0).contains(&s)) {
+        return x.powf(s);
+    }
+    let (mut n, mut base, mut acc) = (s as u32, x, 1.0);
+    while n > 0 {
+        if n & 1 == 1 {
+            acc *= base;
+        }
+        base *= base;
+        n >>= 1;
+    }
+    acc
+}
+
 /// [`light_factors`] with the viewer direction `v` given (it is the same
-/// for every light at a point).
+/// for every light at a point) and the light's [`LightGeometry`];
+/// `specular`: whether the specular factor is needed (it isn't where the
+/// material's or the light's specular colour is zero: its term is zero
+/// whatever the factor).
+#[inline]
 fn factors_towards<C>(
     light: &Light<C>,
-    p: DVec3,
-    n: DVec3,
+    g: &LightGeometry,
+    (p, n, v): (DVec3, DVec3, DVec3),
     shininess: f64,
-    v: DVec3,
+    specular: bool,
 ) -> LightFactors {
-    let w = light.position.w;
-    let (l, att) = if w == 0.0 {
-        (normalize_or_zero(light.position.truncate()), 1.0)
+    let (l, att) = if !g.positional {
+        (g.at, 1.0)
     } else {
-        let to_light = light.position.truncate() / w - p;
+        let to_light = g.at - p;
         let d = length(to_light);
         let [kc, kl, kq] = light.attenuation;
         // A zero coefficient drops its term (0 · ∞ would be NaN at d = ∞).
@@ -359,22 +416,22 @@ fn factors_towards<C>(
         };
         (normalize_or_zero(to_light), att)
     };
-    let spot = if light.spot_cutoff == 180.0 {
-        1.0
-    } else {
-        let cos = (-l).dot(normalize_or_zero(light.spot_direction));
-        if cos >= light.spot_cutoff.to_radians().cos() {
-            cos.max(0.0).powf(light.spot_exponent)
-        } else {
-            0.0
+    let spot = match g.spot {
+        None => 1.0,
+        Some((cos_cutoff, direction)) => {
+            let cos = (-l).dot(direction);
+            if cos >= cos_cutoff {
+                pow_unit(cos.max(0.0), light.spot_exponent)
+            } else {
+                0.0
+            }
         }
     };
     let k = att * spot;
     let n_dot_l = n.dot(l);
-    let specular = if n_dot_l > 0.0 {
+    let specular = if specular && n_dot_l > 0.0 {
         let h = normalize_or_zero(l + v);
-        // powf(0, 0) = 1: the spec's 0⁰ = 1.
-        n.dot(h).max(0.0).powf(shininess)
+        pow_unit(n.dot(h).max(0.0), shininess)
     } else {
         0.0
     };
@@ -447,6 +504,12 @@ pub struct Lighting<C> {
     pub model: LightModel<C>,
     pub front: Material<C>,
     pub back: Material<C>,
+    /// Per light, worked out by [`new`](Self::new) (the fields above are
+    /// read, not changed, after it).
+    geometry: Vec<LightGeometry>,
+    /// Per side (front, back) and light: whether both specular colours
+    /// have a non-zero channel.
+    specular: [[bool; MAX_LIGHTS]; 2],
 }
 
 impl<C: Channels> Lighting<C> {
@@ -496,37 +559,57 @@ impl<C: Channels> Lighting<C> {
             "finite",
             f64::NAN,
         )?;
+        let lights: Vec<Light<C>> = lights.iter().map(|l| l.to_eye(view)).collect();
+        let nonzero = |c: &C| (0..c.channels()).any(|i| c.get(i) != 0.0);
+        let mut specular = [[false; MAX_LIGHTS]; 2];
+        for (side, m) in specular.iter_mut().zip([&front, &back]) {
+            for (s, l) in side.iter_mut().zip(&lights) {
+                *s = nonzero(&m.specular) && nonzero(&l.specular);
+            }
+        }
         Ok(Lighting {
-            lights: lights.iter().map(|l| l.to_eye(view)).collect(),
+            geometry: lights.iter().map(LightGeometry::of).collect(),
+            lights,
             model,
             front,
             back,
+            specular,
         })
     }
 
-    /// The material and normal that light `face` (two-sided lighting lights
-    /// back faces with the back material and −N; one-sided lights both
-    /// faces as the front, as GL does).
-    pub fn side(&self, n: DVec3, face: Face) -> (&Material<C>, DVec3) {
+    /// The side whose material lights `face`, and the normal it is lit
+    /// with (two-sided lighting lights back faces with the back material
+    /// and −N; one-sided lights both faces as the front, as GL does).
+    pub fn side(&self, n: DVec3, face: Face) -> (Face, DVec3) {
         match (face, self.model.two_sided) {
-            (Face::Back, true) => (&self.back, -n),
-            _ => (&self.front, n),
+            (Face::Back, true) => (Face::Back, -n),
+            _ => (Face::Front, n),
+        }
+    }
+
+    /// The material of `side`.
+    pub fn material(&self, side: Face) -> &Material<C> {
+        match side {
+            Face::Front => &self.front,
+            Face::Back => &self.back,
         }
     }
 
     /// Every light's factors at eye-space point `p` with unit normal `n`
-    /// (as [`side`](Self::side) gives it) under `material`.
+    /// (as [`side`](Self::side) gives them) under `side`'s material.
     #[inline]
-    pub fn factors(
-        &self,
-        material: &Material<C>,
-        p: DVec3,
-        n: DVec3,
-    ) -> [LightFactors; MAX_LIGHTS] {
+    pub fn factors(&self, side: Face, p: DVec3, n: DVec3) -> [LightFactors; MAX_LIGHTS] {
         let mut factors = [LightFactors::default(); MAX_LIGHTS];
         let v = viewer(p, self.model.local_viewer);
-        for (f, light) in factors.iter_mut().zip(&self.lights) {
-            *f = factors_towards(light, p, n, material.shininess, v);
+        let shininess = self.material(side).shininess;
+        let needs = &self.specular[(side == Face::Back) as usize];
+        for (((f, light), g), &specular) in factors
+            .iter_mut()
+            .zip(&self.lights)
+            .zip(&self.geometry)
+            .zip(needs)
+        {
+            *f = factors_towards(light, g, (p, n, v), shininess, specular);
         }
         factors
     }
@@ -534,10 +617,10 @@ impl<C: Channels> Lighting<C> {
     /// The colour of eye-space point `p` with unit normal `n` seen from
     /// `face` (unclamped).
     pub fn shade(&self, p: DVec3, n: DVec3, face: Face) -> C {
-        let (material, n) = self.side(n, face);
-        let factors = self.factors(material, p, n);
+        let (side, n) = self.side(n, face);
+        let factors = self.factors(side, p, n);
         shade(
-            material,
+            self.material(side),
             &self.model.ambient,
             &self.lights,
             &factors[..self.lights.len()],
@@ -563,6 +646,23 @@ pub fn clamp_rgb(c: [f64; 3]) -> [f64; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Whole exponents by squaring agree with `powf` to 1e-14 relative
+    /// (at most 14 roundings) over x in [0, 1] and s = 0..=128; others are
+    /// `powf` itself; 0⁰ = 1.
+    #[test]
+    fn pow_unit_is_powf() {
+        for s in 0..=128 {
+            for k in 0..=1000 {
+                let x = k as f64 / 1000.0;
+                let (a, b) = (pow_unit(x, s as f64), x.powf(s as f64));
+                assert!((a - b).abs() <= 1e-14 * b, "{x}^{s}: {a} vs {b}");
+            }
+        }
+        assert_eq!(pow_unit(0.0, 0.0), 1.0);
+        assert_eq!(pow_unit(0.3, 2.5), 0.3f64.powf(2.5));
+        assert_eq!(pow_unit(0.3, 129.0), 0.3f64.powf(129.0));
+    }
 
     #[test]
     fn out_of_range_parameters_are_errors() {

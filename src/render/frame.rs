@@ -287,76 +287,114 @@ impl<C: Channels> World<C> {
         }
     }
 
-    /// Whether anything lies on the ray with t in (t_min, t_max).
-    fn occluded(&self, o: DVec3, d: DVec3, t_min: f64, t_max: f64) -> bool {
+    /// Whether anything lies on the ray with t in (t_min, t_max); of the
+    /// exact shapes only those in `mask` (bit k: shape k; shapes past the
+    /// 64th always) are tested.
+    fn occluded(&self, o: DVec3, d: DVec3, (t_min, t_max): (f64, f64), mask: u64) -> bool {
         self.meshes.iter().any(|m| m.occludes(o, d, t_min, t_max))
-            || self.exact.iter().any(|s| s.occludes(o, d, t_min, t_max))
+            || self
+                .exact
+                .iter()
+                .enumerate()
+                .any(|(k, s)| (k >= 64 || mask >> k & 1 == 1) && s.occludes(o, d, t_min, t_max))
     }
 
-    /// The lighting factors at `p` (normal `n` as seen from `face`), with
-    /// shadowed lights' diffuse and specular removed.
-    #[inline]
-    pub fn factors(
-        &self,
-        lighting: &Lighting<C>,
-        p: DVec3,
-        n: DVec3,
-        face: Face,
-    ) -> (usize, [LightFactors; MAX_LIGHTS], bool) {
-        let (side, n_lit) = lighting.side(n, face);
-        let mut f = lighting.factors(side, p, n_lit);
-        if self.shadows {
-            let eps = 1e-7 * (1.0 + p.length());
-            let origin = p + n_lit * eps;
-            for (fi, light) in f.iter_mut().zip(&lighting.lights) {
-                let (dir, dist) = if light.position.w == 0.0 {
-                    (light.position.truncate().normalize_or_zero(), f64::INFINITY)
+    /// Per light, the exact shapes that may shadow a point within `radius`
+    /// of `centre` ([`occluded`](Self::occluded)'s masks): those whose
+    /// bounding sphere comes within `radius` of the segment from `centre`
+    /// to the light (for a directional light, the ray towards it).  Every
+    /// material's lighting holds the same lights, so the first one's
+    /// positions serve.
+    pub fn occluders(&self, centre: DVec3, radius: f64) -> Occluders {
+        let mut masks = ALL_OCCLUDERS;
+        let Some(lighting) = self.lightings.first() else {
+            return masks;
+        };
+        if !self.shadows || self.exact.len() > 64 || !(centre.is_finite() && radius.is_finite()) {
+            return masks;
+        }
+        for (i, mask) in masks.iter_mut().enumerate().take(lighting.lights.len()) {
+            let (at, positional) = lighting.light_at(i);
+            // The point of the path nearest to c: on the segment
+            // centre → light, or the ray centre + t·direction, t ≥ 0.
+            let nearest = |c: DVec3| {
+                let (span, limit) = if positional {
+                    (at - centre, 1.0)
                 } else {
-                    let to = light.position.truncate() / light.position.w - origin;
-                    (to.normalize_or_zero(), to.length())
+                    (at, f64::INFINITY)
                 };
-                if dir != DVec3::ZERO && self.occluded(origin, dir, eps, dist) {
-                    fi.diffuse = 0.0;
-                    fi.specular = 0.0;
+                let l2 = span.length_squared();
+                let t = if l2 > 0.0 && l2.is_finite() {
+                    ((c - centre).dot(span) / l2).clamp(0.0, limit)
+                } else {
+                    0.0
+                };
+                centre + span * t
+            };
+            *mask = 0;
+            for (k, s) in self.exact.iter().enumerate() {
+                let (c, r) = s.bounding_sphere();
+                let reach = r + radius;
+                let slack = 1e-9 * (c.length() + reach + at.length());
+                if (c - nearest(c)).length() <= reach + slack {
+                    *mask |= 1 << k;
                 }
             }
         }
-        (
-            lighting.lights.len(),
-            f,
-            face == Face::Back && lighting.model.two_sided,
-        )
+        masks
     }
 
     pub fn lit<O: Output<C = C>>(
         &self,
         out: &O,
         material_id: usize,
-        p: DVec3,
-        n: DVec3,
-        face: Face,
+        (p, n, face): (DVec3, DVec3, Face),
+        occluders: &Occluders,
     ) -> [f64; 3] {
-        let s = self.shading(material_id, p, n, face);
+        let s = self.shading(material_id, (p, n, face), occluders);
         out.colour(material_id, s.back, s.lighting, s.material, s.factors())
     }
 
-    /// What lighting material `material_id` at `p` needs: its lighting,
-    /// the side's material and the lights' factors.
+    /// What lighting material `material_id` at `p` (normal `n` as seen
+    /// from `face`) needs: its lighting, the side's material and the
+    /// lights' factors, shadowed lights' diffuse and specular removed (a
+    /// light that adds neither needs no shadow ray); shadow rays test the
+    /// exact shapes in `occluders` (per light, as
+    /// [`occluders`](Self::occluders) gives).
     #[inline]
-    pub fn shading(&self, material_id: usize, p: DVec3, n: DVec3, face: Face) -> Shaded<'_, C> {
+    pub fn shading(
+        &self,
+        material_id: usize,
+        (p, n, face): (DVec3, DVec3, Face),
+        occluders: &Occluders,
+    ) -> Shaded<'_, C> {
         let lighting = &self.lightings[material_id];
-        let (count, factors, back) = self.factors(lighting, p, n, face);
-        Shaded {
+        let (side, n_lit) = lighting.side(n, face);
+        let count = lighting.lights.len();
+        let mut s = Shaded {
             lighting,
-            material: if back {
-                &lighting.back
-            } else {
-                &lighting.front
-            },
-            back,
+            material: lighting.material(side),
+            back: side == Face::Back,
             count,
-            factors,
+            factors: [LightFactors::default(); MAX_LIGHTS],
+        };
+        let f = &mut s.factors[..count];
+        lighting.factors_into(side, p, n_lit, f);
+        if self.shadows {
+            let eps = 1e-7 * (1.0 + p.length());
+            let origin = p + n_lit * eps;
+            for (i, (fi, &mask)) in f.iter_mut().zip(occluders).enumerate() {
+                if fi.diffuse == 0.0 && fi.specular == 0.0 {
+                    continue;
+                }
+                let (dir, dist) = lighting.shadow_ray(i, origin);
+                if dir != DVec3::ZERO && self.occluded(origin, dir, (eps, dist), mask) {
+                    fi.diffuse = 0.0;
+                    fi.specular = 0.0;
+                }
+            }
         }
+        s
     }
 }
 
@@ -387,7 +425,7 @@ fn vertex_colours<C: Channels, O: Output<C = C>>(
         mesh.positions
             .iter()
             .zip(&mesh.normals)
-            .map(|(p, n)| world.lit(out, mesh.material, *p, *n, face))
+            .map(|(p, n)| world.lit(out, mesh.material, (*p, *n, face), &ALL_OCCLUDERS))
             .collect()
     })
 }
@@ -974,6 +1012,13 @@ pub fn render(scene: &Scene, progress: &(dyn Fn(u64) + Sync)) -> Result<Rendered
     }
 }
 
+/// Per light, a mask of the exact shapes its shadow rays test (bit k:
+/// shape k); see [`World::occluders`].
+pub(super) type Occluders = [u64; MAX_LIGHTS];
+
+/// Every shape tested.
+pub(super) const ALL_OCCLUDERS: Occluders = [u64::MAX; MAX_LIGHTS];
+
 /// Pixels of a row that share one list of the exact shapes they may hit
 /// ([`Fan`]): short enough that a small shape is tested only near where
 /// it is seen, long enough that the list costs little per pixel.
@@ -1047,15 +1092,30 @@ fn render_with<C: Channels + Send + Sync, O: Output<C = C>>(
                         let (o, d, t0, t1) = camera.ray(i, j);
                         *hit = world.hit_among(o, d, (t0, t1), near.iter().copied());
                     }
+                    let occluders = if world.shadows {
+                        let points = || hits[..span.len()].iter().flatten().map(|h| h.point);
+                        let n = points().count().max(1) as f64;
+                        let centre = points().fold(DVec3::ZERO, |a, p| a + p) / n;
+                        // The shadow rays start a hair off the surface.
+                        let radius = points()
+                            .map(|p| (p - centre).length() + 1e-7 * (1.0 + p.length()))
+                            .fold(0.0, f64::max);
+                        world.occluders(centre, radius)
+                    } else {
+                        ALL_OCCLUDERS
+                    };
                     for (px, hit) in span.iter_mut().zip(&hits) {
                         let Some(hit) = hit else {
                             continue;
                         };
                         let face = if hit.front { Face::Front } else { Face::Back };
                         let c = match (shading, hit.triangle) {
-                            (Shading::Phong, _) | (_, None) => {
-                                world.lit(out, hit.material, hit.point, hit.normal, face)
-                            }
+                            (Shading::Phong, _) | (_, None) => world.lit(
+                                out,
+                                hit.material,
+                                (hit.point, hit.normal, face),
+                                &occluders,
+                            ),
                             (_, Some((mi, ti, u, v))) => {
                                 let side = &per_vertex[mi][(face == Face::Back) as usize];
                                 let [a, b, c] =
@@ -1316,7 +1376,7 @@ pub fn render_spectra(
                     continue;
                 };
                 let face = if hit.front { Face::Front } else { Face::Back };
-                let s = world.shading(hit.material, hit.point, hit.normal, face);
+                let s = world.shading(hit.material, (hit.point, hit.normal, face), &ALL_OCCLUDERS);
                 s.lighting
                     .shade_into(s.material, s.factors(), |k, v| px[k] = v as f32);
             }
@@ -1409,5 +1469,96 @@ fn local_plan(scene: &Scene) -> SpectralPlan {
                 }
             ),
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render::whitted::Rng;
+
+    /// A shadow mask never drops a shape that blocks a shadow ray from a
+    /// point of its ball: random spheres, quads and boxes, point and
+    /// directional lights, points anywhere within the ball; and the masks
+    /// do cull (most shapes are far from most paths).
+    #[test]
+    fn occluder_masks_keep_every_blocker() {
+        let mut rng = Rng::new(11, 3);
+        let mut u = |a: f64, b: f64| a + (b - a) * rng.uniform();
+        let (mut blocked, mut dropped) = (0, 0);
+        for case in 0..300 {
+            let exact: Vec<Exact> = (0..12)
+                .map(|k| {
+                    let to_eye =
+                        DMat4::from_translation(DVec3::new(
+                            u(-4.0, 4.0),
+                            u(-4.0, 4.0),
+                            u(-12.0, -2.0),
+                        )) * DMat4::from_axis_angle(
+                            DVec3::new(u(-1.0, 1.0), 1.0, 0.3).normalize(),
+                            u(0.0, 3.0),
+                        ) * DMat4::from_scale(DVec3::new(u(0.2, 1.0), u(0.2, 1.0), u(0.2, 1.0)));
+                    let kind = [ExactKind::Sphere, ExactKind::Quad, ExactKind::Cube][k % 3];
+                    Exact::new(kind, 0, &to_eye)
+                })
+                .collect();
+            let lights: Vec<Light<[f64; 3]>> = (0..3)
+                .map(|i| Light {
+                    position: DVec4::new(
+                        u(-6.0, 6.0),
+                        u(2.0, 8.0),
+                        u(-10.0, 2.0),
+                        if i == 2 { 0.0 } else { 1.0 },
+                    ),
+                    ..Light::gl_default(0)
+                })
+                .collect();
+            let lighting = Lighting::new(
+                &lights,
+                LightModel::default(),
+                Material::default(),
+                Material::default(),
+                &DMat4::IDENTITY,
+            )
+            .expect("valid lights");
+            let world = World {
+                meshes: Vec::new(),
+                exact,
+                lightings: vec![lighting],
+                optics: Vec::new(),
+                background: [0.0; 3],
+                shadows: true,
+            };
+            let centre = DVec3::new(u(-3.0, 3.0), u(-3.0, 3.0), u(-10.0, -3.0));
+            let radius = if case % 2 == 0 {
+                u(0.0, 0.05)
+            } else {
+                u(0.0, 1.0)
+            };
+            let masks = world.occluders(centre, radius);
+            let lighting = &world.lightings[0];
+            for _ in 0..40 {
+                let dir = DVec3::new(u(-1.0, 1.0), u(-1.0, 1.0), u(-1.0, 1.0)).normalize();
+                let p = centre + dir * radius * u(0.0, 1.0);
+                for (i, &mask) in masks.iter().enumerate().take(lights.len()) {
+                    let (d, dist) = lighting.shadow_ray(i, p);
+                    for (k, s) in world.exact.iter().enumerate() {
+                        if s.occludes(p, d, 1e-9, dist) {
+                            blocked += 1;
+                            assert!(
+                                mask >> k & 1 == 1,
+                                "case {case}: light {i} shape {k} dropped"
+                            );
+                        } else if mask >> k & 1 == 0 {
+                            dropped += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(
+            blocked > 1000 && dropped > 100_000,
+            "blocked {blocked}, culled {dropped}"
+        );
     }
 }

@@ -401,6 +401,11 @@ impl Exact {
         }
     }
 
+    /// A sphere (centre, radius) that holds the shape.
+    pub fn bounding_sphere(&self) -> (DVec3, f64) {
+        (self.bound_centre, self.bound_radius2.sqrt())
+    }
+
     /// The range of n·x over the shape: n·centre ± h, with h = |Mᵀn| for
     /// the sphere (the ellipsoid's support function) and Σ|n·columnᵢ| over
     /// the quad's two and the cube's three columns (their corners').

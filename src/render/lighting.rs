@@ -595,15 +595,42 @@ impl<C: Channels> Lighting<C> {
         }
     }
 
+    /// The shadow ray from `origin` towards light `i`: its unit direction
+    /// and how far the light is (∞ for a directional one); a zero
+    /// direction where there is none (the light at the point itself).
+    pub fn shadow_ray(&self, i: usize, origin: DVec3) -> (DVec3, f64) {
+        let g = &self.geometry[i];
+        if g.positional {
+            let to = g.at - origin;
+            (normalize_or_zero(to), length(to))
+        } else {
+            (g.at, f64::INFINITY)
+        }
+    }
+
+    /// Where light `i` is: its point, or (directional) the unit direction
+    /// towards it and `false`.
+    pub fn light_at(&self, i: usize) -> (DVec3, bool) {
+        let g = &self.geometry[i];
+        (g.at, g.positional)
+    }
+
     /// Every light's factors at eye-space point `p` with unit normal `n`
     /// (as [`side`](Self::side) gives them) under `side`'s material.
-    #[inline]
     pub fn factors(&self, side: Face, p: DVec3, n: DVec3) -> [LightFactors; MAX_LIGHTS] {
         let mut factors = [LightFactors::default(); MAX_LIGHTS];
+        self.factors_into(side, p, n, &mut factors);
+        factors
+    }
+
+    /// [`factors`](Self::factors) into `out` (one per light; any more are
+    /// left alone).
+    #[inline]
+    pub fn factors_into(&self, side: Face, p: DVec3, n: DVec3, out: &mut [LightFactors]) {
         let v = viewer(p, self.model.local_viewer);
         let shininess = self.material(side).shininess;
         let needs = &self.specular[(side == Face::Back) as usize];
-        for (((f, light), g), &specular) in factors
+        for (((f, light), g), &specular) in out
             .iter_mut()
             .zip(&self.lights)
             .zip(&self.geometry)
@@ -611,7 +638,6 @@ impl<C: Channels> Lighting<C> {
         {
             *f = factors_towards(light, g, (p, n, v), shininess, specular);
         }
-        factors
     }
 
     /// The colour of eye-space point `p` with unit normal `n` seen from

@@ -36,7 +36,7 @@
 use glam::DVec3;
 
 use super::dielectric::{fresnel_dielectric, reflect, refract};
-use super::frame::{Output, World};
+use super::frame::{ALL_OCCLUDERS, Output, World};
 use super::lighting::{Channels, Face, shade_channel};
 use super::scene::Samples;
 
@@ -292,11 +292,11 @@ impl<C: Channels, O: Output<C = C>> Tracer<'_, C, O> {
         let face = if hit.front { Face::Front } else { Face::Back };
         match beam {
             Beam::All(w) => {
-                let s = world.shading(hit.material, hit.point, hit.normal, face);
+                let s = world.shading(hit.material, (hit.point, hit.normal, face), &ALL_OCCLUDERS);
                 self.out.add_lit(acc, *w, hit.material, &s);
             }
             Beam::Some(entries) => {
-                let s = world.shading(hit.material, hit.point, hit.normal, face);
+                let s = world.shading(hit.material, (hit.point, hit.normal, face), &ALL_OCCLUDERS);
                 for &(k, w) in entries {
                     let v = shade_channel(
                         s.material,

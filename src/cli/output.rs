@@ -131,13 +131,14 @@ impl Sink {
 }
 
 /// Append `v` exactly as `{v}` (Rust's `Display`: the shortest round-trip
-/// digits, plain decimal notation, never an exponent) would, but from ryu's
-/// faster shortest digits, re-laid out.
+/// digits, plain decimal notation, never an exponent) would, but from
+/// Żmij's faster shortest digits (the `zmij` crate: 1.5–1.9× ryu's speed
+/// here, the same text), re-laid out.
 pub fn push_f64(out: &mut String, v: f64) {
     // Where two shortest candidates tie (the exact value a midpoint: it then
-    // has at most 18 significant digits, so it is m·2^e with e ≥ -26), ryu
-    // rounds half to even and core's formatter does not: leave those
-    // (integers among them), and inf/NaN, to core.
+    // has at most 18 significant digits, so it is m·2^e with e ≥ -26), the
+    // fast formatters may pick another than core's: leave those (integers
+    // among them), and inf/NaN, to core.
     let scaled = v * (1u64 << 26) as f64;
     // `scaled.fract() == 0.0` without a call to libm's trunc (the x86-64
     // baseline has no rounding instruction): from 2^52 up every f64 is an
@@ -148,9 +149,9 @@ pub fn push_f64(out: &mut String, v: f64) {
         let _ = write!(out, "{v}");
         return;
     }
-    let mut buffer = ryu::Buffer::new();
+    let mut buffer = zmij::Buffer::new();
     let text = buffer.format_finite(v);
-    // Without an exponent (1e-5 <= |v| < 1e16) ryu's text, non-integral
+    // Without an exponent (1e-5 <= |v| < 1e16) the text, non-integral
     // here, is already `Display`'s: the same shortest digits, plainly laid.
     if !text.bytes().any(|b| b == b'e') {
         out.push_str(text);

@@ -59,6 +59,11 @@ struct Chunk {
 
 /// Bytes of input handed over at a time (more when a line is longer).
 const CHUNK_BYTES: usize = 4 << 20;
+/// The first chunk's size; each next one is four times larger, up to
+/// [`CHUNK_BYTES`] (and, for a file, a quarter of what is left): work
+/// starts after a short read, a small input never touches (page-faults)
+/// megabytes of buffer, and little work is left after the last read.
+const FIRST_CHUNK_BYTES: usize = 256 << 10;
 /// Room read past a chunk's end to finish its last line, at least.
 const SLACK: usize = 64 << 10;
 /// Pieces a chunk is split into for parsing and rendering in parallel.
@@ -130,7 +135,7 @@ fn open(arg: &str) -> CliResult<(Lines, Option<u64>)> {
         let size = file.metadata().ok().map(|m| m.len());
         (
             arg.to_owned(),
-            Box::new(BufReader::with_capacity(1 << 20, file)),
+            Box::new(BufReader::with_capacity(64 << 10, file)),
             size,
         )
     };
@@ -704,10 +709,12 @@ pub fn run(
     // most three chunks exist at once (filling, queued, in work).
     let (tx, rx) = std::sync::mpsc::sync_channel::<std::io::Result<Chunk>>(1);
     let (recycle, recycled) = std::sync::mpsc::channel::<Chunk>();
-    let reader = std::thread::spawn(move || read_chunks(lines, &tx, &recycled));
+    let reader = std::thread::spawn(move || read_chunks(lines, size, &tx, &recycled));
     // The previous chunk's text, written (and, to a file, synced) on this
     // thread while the next chunk is computed on the rayon pool.
     let mut pending: Vec<String> = Vec::new();
+    // Text buffers of written chunks, for the next ones.
+    let mut spare: Vec<String> = Vec::new();
     let write = |sink: &mut Sink, texts: &[String]| -> CliResult<()> {
         for text in texts {
             sink.write(text)?;
@@ -730,7 +737,7 @@ pub fn run(
             break;
         }
         let (written, computed) = std::thread::scope(|scope| {
-            let work = scope.spawn(|| job.chunk(buf, lines_before, done, &mut scratch));
+            let work = scope.spawn(|| job.chunk(buf, lines_before, done, &mut scratch, &mut spare));
             let written = write(&mut sink, &pending);
             let computed = work
                 .join()
@@ -742,7 +749,7 @@ pub fn run(
         // on stdout only whole earlier chunks are out).
         written?;
         let (mut rendered, lines, n) = computed?;
-        pending.clear();
+        spare.extend(pending.drain(..).filter(|t| t.capacity() > 0));
         lines_before += lines;
         if n > 0 {
             if done == 0 {
@@ -785,30 +792,38 @@ pub fn run(
 /// past `len` are stale, never zeroed again.
 fn read_chunks(
     mut lines: Lines,
+    size: Option<u64>,
     tx: &std::sync::mpsc::SyncSender<std::io::Result<Chunk>>,
     recycled: &std::sync::mpsc::Receiver<Chunk>,
 ) {
     let mut carry: Vec<u8> = Vec::new();
+    let mut target = FIRST_CHUNK_BYTES;
+    // A buffer of `len` zeros: a fresh zeroed allocation is the kernel's
+    // zero pages, touched only as the reads fill them (resize would write
+    // every byte first).
+    let grow = |buf: &mut Vec<u8>, len: usize| {
+        if buf.len() < len {
+            let mut bigger = vec![0u8; len];
+            bigger[..buf.len()].copy_from_slice(buf);
+            *buf = bigger;
+        }
+    };
     loop {
         let mut chunk = recycled.try_recv().unwrap_or_else(|_| Chunk {
             buf: Vec::new(),
             len: 0,
             bytes: 0,
         });
-        let need = CHUNK_BYTES.max(carry.len()) + SLACK;
-        if chunk.buf.len() < need {
-            chunk.buf.resize(need, 0);
-        }
+        let need = target.max(carry.len()) + SLACK;
+        grow(&mut chunk.buf, need);
         chunk.buf[..carry.len()].copy_from_slice(&carry);
         chunk.len = carry.len();
         carry.clear();
         let filled = (|| -> std::io::Result<bool> {
             loop {
                 let len = chunk.len;
-                let want = CHUNK_BYTES.max(len + SLACK);
-                if chunk.buf.len() < want {
-                    chunk.buf.resize(want, 0);
-                }
+                let want = target.max(len + SLACK);
+                grow(&mut chunk.buf, want);
                 let n = loop {
                     match std::io::Read::read(&mut lines.reader, &mut chunk.buf[len..want]) {
                         Ok(n) => break n,
@@ -821,7 +836,7 @@ fn read_chunks(
                 if n == 0 {
                     return Ok(true);
                 }
-                if chunk.len >= CHUNK_BYTES
+                if chunk.len >= target
                     && let Some(p) = memchr::memrchr(b'\n', &chunk.buf[..chunk.len])
                 {
                     carry.extend_from_slice(&chunk.buf[p + 1..chunk.len]);
@@ -830,6 +845,13 @@ fn read_chunks(
                 }
             }
         })();
+        // Chunks shrink again towards the end of a file of known size, so
+        // the work left after the last read (its chunk's colours, write
+        // and sync) is short.
+        let left = size.map_or(usize::MAX, |n| n.saturating_sub(lines.bytes) as usize);
+        target = (target * 4)
+            .min(CHUNK_BYTES)
+            .min((left / 4).max(FIRST_CHUNK_BYTES));
         chunk.bytes = lines.bytes;
         let (sent, last) = match filled {
             Ok(eof) => {
@@ -878,6 +900,7 @@ impl Job<'_> {
         lines_before: usize,
         done: usize,
         scratch: &mut [Vec<f64>],
+        spare: &mut Vec<String>,
     ) -> CliResult<(Vec<String>, usize, usize)> {
         // Pieces cut at line ends, each parsed and integrated by one task.
         let mut cuts = vec![0usize];
@@ -887,8 +910,13 @@ impl Job<'_> {
             cuts.push(cut);
         }
         cuts.push(buf.len());
+        // Each piece's text goes into a buffer of an earlier chunk's (so
+        // the pages are touched once per run, not once per chunk).
+        let outs: Vec<String> = (1..cuts.len())
+            .map(|_| spare.pop().unwrap_or_default())
+            .collect();
         if self.header.has_name && self.format == Format::Csv {
-            return self.chunk_fused(buf, &cuts, lines_before, scratch);
+            return self.chunk_fused(buf, &cuts, lines_before, scratch, outs);
         }
         let parsed: Vec<CliResult<Piece>> = cuts
             .par_windows(2)
@@ -910,8 +938,9 @@ impl Job<'_> {
         let rendered: Vec<CliResult<String>> = pieces
             .par_iter()
             .zip(starts.par_iter())
-            .map(|(p, &(line, row))| {
-                self.render_piece(buf, p, &|| line, row, first_chunk && row == 0)
+            .zip(outs.into_par_iter())
+            .map(|((p, &(line, row)), out)| {
+                self.render_piece(buf, p, &|| line, row, first_chunk && row == 0, out)
             })
             .collect();
         let rendered = rendered.into_iter().collect::<CliResult<Vec<String>>>()?;
@@ -930,16 +959,18 @@ impl Job<'_> {
         cuts: &[usize],
         lines_before: usize,
         scratch: &mut [Vec<f64>],
+        outs: Vec<String>,
     ) -> CliResult<(Vec<String>, usize, usize)> {
         type Rendered = CliResult<(String, usize, usize)>;
         let results: Vec<CliResult<Rendered>> = cuts
             .par_windows(2)
             .zip(scratch.par_iter_mut())
-            .map(|(w, values)| {
+            .zip(outs.into_par_iter())
+            .map(|((w, values), out)| {
                 let piece = self.parse_piece(buf, w[0]..w[1], lines_before, values)?;
                 let base = || lines_before + memchr::memchr_iter(b'\n', &buf[..w[0]]).count();
                 Ok(self
-                    .render_piece(buf, &piece, &base, 0, false)
+                    .render_piece(buf, &piece, &base, 0, false, out)
                     .map(|text| (text, piece.lines, piece.xyz.len())))
             })
             .collect();
@@ -1052,11 +1083,13 @@ impl Job<'_> {
         line_base: &dyn Fn() -> usize,
         row_base: usize,
         first: bool,
+        mut out: String,
     ) -> CliResult<String> {
         let (setup, source) = (self.setup, self.source);
         let cs = setup.colourspace;
         let needs = Needs::of(self.fields);
-        let mut out = String::with_capacity(piece.xyz.len() * 160);
+        out.clear();
+        out.reserve(piece.xyz.len() * 160);
         for (i, ((local, name), xyz)) in piece.rows.iter().zip(&piece.xyz).enumerate() {
             let line = || line_base() + local;
             let raw = xyz.to_array();

@@ -392,21 +392,23 @@ fn parse_plain_row(bytes: &[u8], delimiter: u8, values: &mut [f64], by: &mut [f6
     let blank = |b: u8| b == b' ' || (b == b'\t' && delimiter != b'\t');
     let last = values.len().wrapping_sub(1);
     let mut shape: Option<Shape> = None;
-    for (j, (slot, div)) in values.iter_mut().zip(by.iter_mut()).enumerate() {
-        // The previous cell's layout, then a delimiter: this cell is done.
+    let mut j = 0;
+    while j < values.len() {
+        // The previous cell's layout, then a delimiter: those cells are done.
         if let Some(s) = shape
-            && pos + 8 < n
-            && j != last
-            && bytes[pos + s.width] == delimiter
-            && let Some(m) = s.digits(u64::from_le_bytes(
-                bytes[pos..pos + 8].try_into().unwrap_or([0; 8]),
-            ))
+            && j < last
         {
-            *slot = m;
-            *div = s.scale;
-            pos += s.width + 1;
-            continue;
+            let (k, next) = shape_run(
+                bytes,
+                pos,
+                s,
+                delimiter,
+                (&mut values[j..last], &mut by[j..last]),
+            );
+            j += k;
+            pos = next;
         }
+        let (slot, div) = (&mut values[j], &mut by[j]);
         let cell_start = pos;
         while pos < n && blank(bytes[pos]) {
             pos += 1;
@@ -484,8 +486,39 @@ fn parse_plain_row(bytes: &[u8], delimiter: u8, values: &mut [f64], by: &mut [f6
             return false;
         }
         pos += 1;
+        j += 1;
     }
     false
+}
+
+/// The cells from `pos` on that have layout `s` and a delimiter after
+/// them, into `values` and `by` (at most as many as they hold): how many,
+/// and where the next cell starts.  A loop of its own, so that its few
+/// values stay in registers (inside the general parser's loop they didn't).
+#[inline(never)]
+fn shape_run(
+    bytes: &[u8],
+    mut pos: usize,
+    s: Shape,
+    delimiter: u8,
+    (values, by): (&mut [f64], &mut [f64]),
+) -> (usize, usize) {
+    let n = bytes.len();
+    let mut k = 0;
+    for (slot, div) in values.iter_mut().zip(by.iter_mut()) {
+        if pos + 8 >= n || bytes[pos + s.width] != delimiter {
+            break;
+        }
+        let word = u64::from_le_bytes(bytes[pos..pos + 8].try_into().unwrap_or([0; 8]));
+        let Some(m) = s.digits(word) else {
+            break;
+        };
+        *slot = m;
+        *div = s.scale;
+        pos += s.width + 1;
+        k += 1;
+    }
+    (k, pos)
 }
 
 /// Parse one data row into `values`; returns the name cell's range in `buf`

@@ -1022,7 +1022,7 @@ pub(super) const ALL_OCCLUDERS: Occluders = [u64::MAX; MAX_LIGHTS];
 /// Pixels of a row that share one list of the exact shapes they may hit
 /// ([`Fan`]): short enough that a small shape is tested only near where
 /// it is seen, long enough that the list costs little per pixel.
-const SPAN: usize = 8;
+const SPAN: usize = 16;
 
 fn render_with<C: Channels + Send + Sync, O: Output<C = C>>(
     scene: &Scene,
@@ -1069,7 +1069,12 @@ fn render_with<C: Channels + Send + Sync, O: Output<C = C>>(
             .enumerate()
             .for_each(|(j, row)| {
                 let j = j as u32;
-                let mut near: Vec<usize> = Vec::with_capacity(world.exact.len());
+                // The shapes the row's fan may meet, then each span's among them.
+                let row_fan = camera.fan(0, w - 1, j);
+                let row_near: Vec<usize> = (0..world.exact.len())
+                    .filter(|&k| world.exact[k].may_meet(&row_fan))
+                    .collect();
+                let mut near: Vec<usize> = Vec::with_capacity(row_near.len());
                 let mut hits: [Option<Hit>; SPAN] = [None; SPAN];
                 for (s, span) in row.chunks_mut(SPAN).enumerate() {
                     let i0 = (s * SPAN) as u32;
@@ -1087,7 +1092,12 @@ fn render_with<C: Channels + Send + Sync, O: Output<C = C>>(
                     // where one long chain per pixel would wait on itself.
                     near.clear();
                     let fan = camera.fan(i0, i0 + span.len() as u32 - 1, j);
-                    near.extend((0..world.exact.len()).filter(|&k| world.exact[k].may_meet(&fan)));
+                    near.extend(
+                        row_near
+                            .iter()
+                            .copied()
+                            .filter(|&k| world.exact[k].may_meet(&fan)),
+                    );
                     for (i, hit) in (i0..).zip(hits.iter_mut().take(span.len())) {
                         let (o, d, t0, t1) = camera.ray(i, j);
                         *hit = world.hit_among(o, d, (t0, t1), near.iter().copied());

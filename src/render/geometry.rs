@@ -54,7 +54,11 @@ enum EyeForm {
     Object,
     /// A sphere under a similarity transform (rotation, uniform scale,
     /// translation) is the sphere |p − centre| = radius.
-    Sphere { centre: DVec3, radius2: f64 },
+    Sphere {
+        centre: DVec3,
+        radius2: f64,
+        radius: f64,
+    },
     /// Any affine image of the quad is the parallelogram centre + a u + b v,
     /// |a|, |b| ≤ 1: (a, b, c) = M⁻¹ (p − centre), so the rows of M⁻¹ give
     /// a and b (`du`, `dv`) and the plane's normal (`dn`, c = 0 on it);
@@ -91,8 +95,10 @@ impl Fan {
         let towards = |m: DVec3, from: DVec3, to: DVec3| {
             if m.dot(to - from) < 0.0 { -m } else { m }
         };
-        let m0 = towards(n.cross(d0), o0, o1 + d1);
-        let m1 = towards(d1.cross(n), o1, o0 + d0);
+        // Unit normals: a shape's extent along them is then cheap (a
+        // sphere's is its radius).
+        let m0 = towards(n.cross(d0).normalize_or_zero(), o0, o1 + d1);
+        let m1 = towards(d1.cross(n).normalize_or_zero(), o1, o0 + d0);
         Fan {
             plane: (n, o0),
             sides: [(m0, o0), (m1, o1)],
@@ -378,6 +384,7 @@ impl Exact {
             ExactKind::Sphere if is_similarity(&m) => EyeForm::Sphere {
                 centre,
                 radius2: m.x_axis.length_squared(),
+                radius: m.x_axis.length(),
             },
             ExactKind::Quad if inverse.is_finite() => EyeForm::Quad {
                 centre,
@@ -406,15 +413,19 @@ impl Exact {
         (self.bound_centre, self.bound_radius2.sqrt())
     }
 
-    /// The range of n·x over the shape: n·centre ± h, with h = |Mᵀn| for
-    /// the sphere (the ellipsoid's support function) and Σ|n·columnᵢ| over
-    /// the quad's two and the cube's three columns (their corners').
+    /// The range of n·x over the shape (n unit or zero): n·centre ± h, with
+    /// h = |Mᵀn| for the sphere (the ellipsoid's support function) and
+    /// Σ|n·columnᵢ| over the quad's two and the cube's three columns (their
+    /// corners').
     fn extent(&self, n: DVec3) -> (f64, f64) {
         let m = &self.linear;
-        let h = match self.kind {
-            ExactKind::Sphere => (m.transpose() * n).length(),
-            ExactKind::Quad => n.dot(m.x_axis).abs() + n.dot(m.y_axis).abs(),
-            ExactKind::Cube => {
+        let h = match (self.kind, self.eye) {
+            // |Mᵀn| = r |n| for a similarity, and n is unit (or zero: then
+            // r over-states the extent, which only culls less).
+            (ExactKind::Sphere, EyeForm::Sphere { radius, .. }) => radius,
+            (ExactKind::Sphere, _) => (m.transpose() * n).length(),
+            (ExactKind::Quad, _) => n.dot(m.x_axis).abs() + n.dot(m.y_axis).abs(),
+            (ExactKind::Cube, _) => {
                 n.dot(m.x_axis).abs() + n.dot(m.y_axis).abs() + n.dot(m.z_axis).abs()
             }
         };
@@ -483,7 +494,9 @@ impl Exact {
     #[inline]
     pub fn crossing(&self, o: DVec3, d: DVec3, t_min: f64, t_max: f64) -> Option<Crossing> {
         match self.eye {
-            EyeForm::Sphere { centre, radius2 } => {
+            EyeForm::Sphere {
+                centre, radius2, ..
+            } => {
                 // The unit-sphere equation, |o − c + t d|² = r², as in object space.
                 let oc = o - centre;
                 let t = sphere_root(

@@ -372,10 +372,13 @@ impl LightGeometry {
 /// it.
 #[inline]
 fn pow_unit(x: f64, s: f64) -> f64 {
-    if !(s.fract() == 0.0 && (0.0..=128.0).contains(&s)) {
+    // Whole and in range, without libm's trunc (no rounding instruction
+    // in the x86-64 baseline).
+    let n = s as u32;
+    if !(f64::from(n) == s && n <= 128) {
         return x.powf(s);
     }
-    let (mut n, mut base, mut acc) = (s as u32, x, 1.0);
+    let (mut n, mut base, mut acc) = (n, x, 1.0);
     while n > 0 {
         if n & 1 == 1 {
             acc *= base;
@@ -403,7 +406,15 @@ fn factors_towards<C>(
         (g.at, 1.0)
     } else {
         let to_light = g.at - p;
-        let d = length(to_light);
+        // |to_light| and its direction from one square root where that is
+        // safe (nearly always), else by the scaled forms.
+        let l2 = to_light.length_squared();
+        let (d, l) = if l2.is_finite() && l2 > 1e-290 {
+            let d = l2.sqrt();
+            (d, to_light * d.recip())
+        } else {
+            (length(to_light), normalize_or_zero(to_light))
+        };
         let [kc, kl, kq] = light.attenuation;
         // A zero coefficient drops its term (0 · ∞ would be NaN at d = ∞).
         let term = |k: f64, x: f64| if k == 0.0 { 0.0 } else { k * x };
@@ -414,7 +425,7 @@ fn factors_towards<C>(
         } else {
             0.0
         };
-        (normalize_or_zero(to_light), att)
+        (l, att)
     };
     let spot = match g.spot {
         None => 1.0,

@@ -493,10 +493,107 @@ fn parse_plain_row(bytes: &[u8], delimiter: u8, values: &mut [f64], by: &mut [f6
 
 /// The cells from `pos` on that have layout `s` and a delimiter after
 /// them, into `values` and `by` (at most as many as they hold): how many,
-/// and where the next cell starts.  A loop of its own, so that its few
-/// values stay in registers (inside the general parser's loop they didn't).
-#[inline(never)]
+/// and where the next cell starts.  Four cells at a time with AVX2 where
+/// the CPU has it ([`shape_run_avx2`]), then (or else) one at a time
+/// ([`shape_run_scalar`], the reference the other is tested against).
 fn shape_run(
+    bytes: &[u8],
+    pos: usize,
+    s: Shape,
+    delimiter: u8,
+    (values, by): (&mut [f64], &mut [f64]),
+) -> (usize, usize) {
+    #[cfg(target_arch = "x86_64")]
+    if prism::simd::level() >= prism::simd::Level::Avx2 {
+        // SAFETY: the level says the CPU has AVX2.
+        let (k, next) =
+            unsafe { shape_run_avx2(bytes, pos, s, delimiter, (&mut *values, &mut *by)) };
+        let (more, next) =
+            shape_run_scalar(bytes, next, s, delimiter, (&mut values[k..], &mut by[k..]));
+        return (k + more, next);
+    }
+    shape_run_scalar(bytes, pos, s, delimiter, (values, by))
+}
+
+/// [`shape_run`] four cells at a time, while all four have the layout:
+/// the 8-byte words of four cells in the lanes, checked (digits ≤ 9 where
+/// the layout has digits, the dot where it has the dot) and combined as in
+/// simdjson (pairs by `maddubs`, quads by `madd`, halves by `mul_epu32`;
+/// the dot squeezed out first, as [`Shape::digits`] does), exact integers
+/// below 10⁸ converted to f64.  Stops before the first four that don't all
+/// fit, for the scalar loop to take on.
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn shape_run_avx2(
+    bytes: &[u8],
+    mut pos: usize,
+    s: Shape,
+    delimiter: u8,
+    (values, by): (&mut [f64], &mut [f64]),
+) -> (usize, usize) {
+    use std::arch::x86_64::*;
+    let n = bytes.len();
+    let count = values.len().min(by.len());
+    let step = s.width + 1;
+    let lanes = |x: u64| _mm256_set1_epi64x(x as i64);
+    let ascii = lanes(0x3030_3030_3030_3030);
+    let digits = lanes(s.digits);
+    let dot_mask = lanes(0xff << (8 * s.int));
+    let dot = lanes(u64::from(b'.') << (8 * s.int));
+    let (low, high) = (lanes(s.low), lanes(!s.low));
+    let nine = _mm256_set1_epi8(9);
+    let tens = _mm256_set1_epi16(0x010a); // bytes 10, 1: b₀·10 + b₁
+    let hundreds = _mm256_set1_epi32(0x0001_0064); // words 100, 1
+    let ten_thousand = lanes(10_000);
+    let shift = _mm_cvtsi32_si128((8 * (8 - (s.width - 1))) as i32);
+    let even = _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6);
+    let scale = _mm256_set1_pd(s.scale);
+    let word = |p: usize| u64::from_le_bytes(bytes[p..p + 8].try_into().unwrap_or([0; 8])) as i64;
+    let mut k = 0;
+    // The fourth cell's word and delimiter must lie inside `bytes`.
+    while k + 4 <= count && pos + 3 * step + 8 < n {
+        let at = [pos, pos + step, pos + 2 * step, pos + 3 * step];
+        if at.iter().any(|&p| bytes[p + s.width] != delimiter) {
+            break;
+        }
+        let w = _mm256_setr_epi64x(word(at[0]), word(at[1]), word(at[2]), word(at[3]));
+        let y = _mm256_xor_si256(w, ascii);
+        let bad_digit = _mm256_and_si256(_mm256_subs_epu8(y, nine), digits);
+        let bad_dot = _mm256_and_si256(_mm256_xor_si256(w, dot), dot_mask);
+        if _mm256_testz_si256(_mm256_or_si256(bad_digit, bad_dot), _mm256_set1_epi8(-1)) == 0 {
+            break;
+        }
+        let packed = _mm256_or_si256(
+            _mm256_and_si256(y, low),
+            _mm256_and_si256(_mm256_srli_epi64::<8>(y), high),
+        );
+        let v = _mm256_sll_epi64(packed, shift);
+        let pairs = _mm256_maddubs_epi16(v, tens);
+        let quads = _mm256_madd_epi16(pairs, hundreds);
+        let eights = _mm256_add_epi64(
+            _mm256_mul_epu32(quads, ten_thousand),
+            _mm256_srli_epi64::<32>(quads),
+        );
+        let ints = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(eights, even));
+        // SAFETY: k + 4 ≤ count ≤ both lengths.
+        unsafe {
+            _mm256_storeu_pd(values.as_mut_ptr().add(k), _mm256_cvtepi32_pd(ints));
+            _mm256_storeu_pd(by.as_mut_ptr().add(k), scale);
+        }
+        pos += 4 * step;
+        k += 4;
+    }
+    (k, pos)
+}
+
+/// [`shape_run`] one cell at a time: the reference.  A loop of its own, so
+/// that its few values stay in registers (inside the general parser's loop
+/// they didn't).
+#[inline(never)]
+fn shape_run_scalar(
     bytes: &[u8],
     mut pos: usize,
     s: Shape,
@@ -1186,7 +1283,9 @@ impl Job<'_> {
 
 #[cfg(test)]
 mod tests {
-    use super::{digits_value, fast_f64, leading_digits, parse_plain_row};
+    #[cfg(target_arch = "x86_64")]
+    use super::shape_run_avx2;
+    use super::{Shape, digits_value, fast_f64, leading_digits, parse_plain_row, shape_run_scalar};
     use proptest::prelude::*;
 
     proptest! {
@@ -1204,6 +1303,63 @@ mod tests {
             for j in 1..=k {
                 let want = bytes[..j].iter().fold(0u64, |a, &b| a * 10 + u64::from(b - b'0'));
                 prop_assert_eq!(digits_value(word, j), want);
+            }
+        }
+
+        /// The AVX2 run (then the scalar tail, as `shape_run` does) equals
+        /// the scalar run exactly — cells taken, where it stops, every value
+        /// — on rows of one layout with a byte changed anywhere (so that
+        /// runs stop at every position, on digits, dots and delimiters).
+        #[test]
+        fn layout_run_avx2_equals_scalar(
+            int in 0usize..4,
+            frac in 1usize..7,
+            cells in 1usize..40,
+            seed in any::<u64>(),
+            hit in any::<usize>(),
+            with in prop_oneof![Just(b'x'), Just(b','), Just(b'.'), Just(b'5'), Just(b'-')],
+        ) {
+            let int = int.min(7 - frac);
+            #[cfg(target_arch = "x86_64")]
+            if prism::simd::level() >= prism::simd::Level::Avx2 {
+                let Some(shape) = Shape::new(int, frac) else {
+                    return Err(TestCaseError::fail("a layout of at most 8 bytes"));
+                };
+                let mut state = seed;
+                let mut row = String::new();
+                for c in 0..cells {
+                    let mut cell = String::new();
+                    for i in 0..int + frac {
+                        state = state.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+                        if i == int {
+                            cell.push('.');
+                        }
+                        cell.push(char::from(b'0' + (state >> 60) as u8 % 10));
+                    }
+                    if c > 0 {
+                        row.push(',');
+                    }
+                    row.push_str(&cell);
+                }
+                row.push_str(",0");
+                let mut bytes = row.into_bytes();
+                let at = hit % bytes.len();
+                bytes[at] = with;
+                let run = |simd: bool| {
+                    let (mut values, mut by) = (vec![-1.0f64; cells], vec![-1.0f64; cells]);
+                    let (k, pos) = if simd {
+                        // SAFETY: the level says the CPU has AVX2.
+                        let (k, pos) = unsafe {
+                            shape_run_avx2(&bytes, 0, shape, b',', (&mut values, &mut by))
+                        };
+                        let (more, pos) = shape_run_scalar(&bytes, pos, shape, b',', (&mut values[k..], &mut by[k..]));
+                        (k + more, pos)
+                    } else {
+                        shape_run_scalar(&bytes, 0, shape, b',', (&mut values, &mut by))
+                    };
+                    (k, pos, values.iter().chain(&by).map(|v| v.to_bits()).collect::<Vec<_>>())
+                };
+                prop_assert_eq!(run(true), run(false));
             }
         }
 
@@ -1263,6 +1419,31 @@ mod tests {
                     digits == 0 || digits > 15 || c.contains(['e', 'E'])
                 }), "{}", row);
             }
+        }
+    }
+
+    /// The AVX2 run does take a whole row of one layout (all but the last
+    /// few cells, which the scalar loop finishes), to the bits of
+    /// `str::parse`.
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn layout_run_avx2_takes_whole_rows() {
+        if prism::simd::level() < prism::simd::Level::Avx2 {
+            return;
+        }
+        let cells: Vec<String> = (0..81)
+            .map(|i| format!("0.{:06}", (i * 7919 + 13) % 1_000_000))
+            .collect();
+        let row = cells.join(",");
+        let shape = Shape::new(1, 6).expect("an 8-byte layout");
+        let (mut values, mut by) = (vec![0.0; 80], vec![0.0; 80]);
+        // SAFETY: the level says the CPU has AVX2.
+        let (k, _) =
+            unsafe { shape_run_avx2(row.as_bytes(), 0, shape, b',', (&mut values, &mut by)) };
+        assert!(k >= 76, "{k} cells");
+        for (i, (v, b)) in values.iter().zip(&by).take(k).enumerate() {
+            let want: f64 = cells[i].parse().expect("a number");
+            assert_eq!((v / b).to_bits(), want.to_bits(), "cell {i}");
         }
     }
 

@@ -151,9 +151,10 @@ pub fn push_f64(out: &mut String, v: f64) {
     }
     let mut buffer = zmij::Buffer::new();
     let text = buffer.format_finite(v);
-    // Without an exponent (1e-5 <= |v| < 1e16) the text, non-integral
-    // here, is already `Display`'s: the same shortest digits, plainly laid.
-    if !text.bytes().any(|b| b == b'e') {
+    // Without an exponent (1e-5 <= |v| < 1e16: Żmij's fixed range, its
+    // decimal exponent in -5..=15) the text, non-integral here, is already
+    // `Display`'s: the same shortest digits, plainly laid.
+    if (1e-5..1e16).contains(&v.abs()) || !text.bytes().any(|b| b == b'e') {
         out.push_str(text);
         return;
     }

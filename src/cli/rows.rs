@@ -3,13 +3,16 @@
 //! A header row of wavelengths (its first cell may name a name column:
 //! `name,380,385,…`), then one spectrum per row; `#` comments and blank lines
 //! skipped; `,`, `;` or tab delimited (the header's delimiter holds for the
-//! whole file).  The file is read [`CHUNK_BYTES`] at a time (whole lines) by
-//! a reader thread; each chunk is cut at line ends into [`PIECES`] pieces,
-//! and one rayon task per piece parses its lines (memchr for line ends, an
+//! whole file).  The file is read in chunks of whole lines (256 KB growing
+//! to [`CHUNK_BYTES`], shrinking again towards a file's end) by a reader
+//! thread; each chunk is cut at line ends into [`PIECES`] pieces, and one
+//! rayon task per piece parses its lines (memchr for line ends; cells of a
+//! learnt `DDD.DDDD` layout four at a time with AVX2, others by an
 //! eight-bytes-at-a-time decimal parser) and integrates them with one
 //! [`XyzWeights`] prepared from the header; a second parallel pass turns
-//! each piece into colours and text; the chunk is written in order before
-//! the next one is taken — memory stays constant whatever the number of rows.
+//! each piece into colours and text; the chunk is written (and synced) in
+//! order while the next one is computed — memory stays constant whatever the
+//! number of rows.
 
 use std::borrow::Cow;
 use std::io::{BufRead, BufReader, IsTerminal};

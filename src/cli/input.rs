@@ -90,12 +90,8 @@ pub fn load(arg: &str) -> CliResult<Vec<Input>> {
     if path.exists() {
         return read_file(arg, path);
     }
-    if let Ok(sd) = data::illuminant(arg) {
-        let name = data::illuminants()
-            .iter()
-            .find(|n| std::ptr::eq(&n.spectrum, sd))
-            .map_or_else(|| arg.to_owned(), |n| n.name.clone());
-        return Ok(vec![built_in(name, sd)]);
+    if let Ok(n) = data::illuminant_entry(arg) {
+        return Ok(vec![built_in(n.name.clone(), &n.spectrum)]);
     }
     let looks_like_file = arg.contains(['/', '\\', '.']) && !arg.contains(':');
     if looks_like_file {

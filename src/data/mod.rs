@@ -36,10 +36,18 @@ fn find<'a>(
     kind: &'static str,
     name: &str,
 ) -> Result<&'a SampledSpectrum> {
+    find_entry(set, kind, name).map(|s| &s.spectrum)
+}
+
+/// [`find`]'s entry, with the name as the data spell it.
+fn find_entry<'a>(
+    set: &'a [NamedSpectrum],
+    kind: &'static str,
+    name: &str,
+) -> Result<&'a NamedSpectrum> {
     let key = crate::models::common::name_key;
     set.iter()
         .find(|s| key(&s.name) == key(name))
-        .map(|s| &s.spectrum)
         .ok_or_else(|| Error::UnknownName {
             kind,
             name: name.to_owned(),
@@ -59,9 +67,20 @@ fn find<'a>(
 pub fn illuminants() -> &'static [NamedSpectrum] {
     static CELL: OnceLock<Vec<NamedSpectrum>> = OnceLock::new();
     CELL.get_or_init(|| {
-        files::ILLUMINANTS
-            .iter()
-            .flat_map(|t| parse(t))
+        (0..files::ILLUMINANTS.len())
+            .flat_map(|f| illuminant_file(f).iter().cloned())
+            .collect()
+    })
+}
+
+/// The spectra of illuminant file `f`, parsed the first time (linear
+/// interpolation, as colour-science gives its illuminants).
+fn illuminant_file(f: usize) -> &'static [NamedSpectrum] {
+    static CELLS: [OnceLock<Vec<NamedSpectrum>>; files::ILLUMINANTS.len()] =
+        [const { OnceLock::new() }; files::ILLUMINANTS.len()];
+    CELLS[f].get_or_init(|| {
+        parse(files::ILLUMINANTS[f])
+            .into_iter()
             .map(|n| NamedSpectrum {
                 name: n.name,
                 spectrum: n.spectrum.with_interpolation(Interpolation::Linear),
@@ -73,7 +92,27 @@ pub fn illuminants() -> &'static [NamedSpectrum] {
 /// A built-in illuminant by name, ignoring case and punctuation, e.g. `"D65"`,
 /// `"d-65"`, `"FL3.15"`.
 pub fn illuminant(name: &str) -> Result<&'static SampledSpectrum> {
-    find(illuminants(), "illuminant", name)
+    illuminant_entry(name).map(|n| &n.spectrum)
+}
+
+/// [`illuminant`] with its name as the data spell it (`"d-65"` → `D65`).
+/// Only the file whose header names it is parsed (a command needing one
+/// illuminant does not pay for all 48).
+pub fn illuminant_entry(name: &str) -> Result<&'static NamedSpectrum> {
+    let key = crate::models::common::name_key;
+    let wanted = key(name);
+    let holds = |text: &str| {
+        text.lines().next().is_some_and(|header| {
+            header
+                .split(',')
+                .skip(1)
+                .any(|cell| key(cell.trim()) == wanted)
+        })
+    };
+    match files::ILLUMINANTS.iter().position(|text| holds(text)) {
+        Some(f) => find_entry(illuminant_file(f), "illuminant", name),
+        None => find_entry(illuminants(), "illuminant", name),
+    }
 }
 
 /// The 24 patches of the ColorChecker, N. Ohta's measurements (380–780 nm, 5 nm).

@@ -1,0 +1,137 @@
+//! Per-texel timing of the Jakob 2019 f32 path (lookup + sigmoid), the
+//! whole spectrum consumed (summed), single-RGB and batch APIs, on an
+//! L2-resident set (the same 1024 colours cycled) and beyond L2 (2^20
+//! distinct colours). Interleaved repeats, medians. `cargo run --release
+//! --example jakob_texel_timing`.
+use std::hint::black_box;
+use std::time::Instant;
+
+use prism::recovery::jakob2019::{Table, eval_normalised_f32, normalised_wavelengths};
+
+fn colours(n: usize, seed: u64) -> Vec<[f32; 3]> {
+    let mut s = seed;
+    let mut next = || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((s >> 40) as f32) / (1u64 << 24) as f32
+    };
+    (0..n).map(|_| [next(), next(), next()]).collect()
+}
+
+/// Consume a spectrum: lane-wise sums (vectorised, no long dependency chain).
+#[inline(always)]
+fn consume(acc: &mut [f32; 8], v: &[f32]) {
+    let mut c = v.chunks_exact(8);
+    for x in &mut c {
+        for k in 0..8 {
+            acc[k] += x[k];
+        }
+    }
+    for (a, x) in acc.iter_mut().zip(c.remainder()) {
+        *a += x;
+    }
+}
+
+fn lookup_only(table: &Table, rgbs: &[[f32; 3]], _t: &[f32], _out: &mut [f32]) -> f32 {
+    let mut acc = [0.0f32; 8];
+    for &c in rgbs {
+        consume(&mut acc, &table.lookup_f32(black_box(c)));
+    }
+    acc.iter().sum()
+}
+
+fn eval_only(_table: &Table, rgbs: &[[f32; 3]], t: &[f32], out: &mut [f32]) -> f32 {
+    let mut acc = [0.0f32; 8];
+    for &c in rgbs {
+        eval_normalised_f32(
+            black_box([c[0] - 0.5, c[1], c[2] - 0.5].map(|v| 4.0 * v)),
+            t,
+            &mut out[..t.len()],
+        );
+        consume(&mut acc, &out[..t.len()]);
+    }
+    acc.iter().sum()
+}
+
+fn single(table: &Table, rgbs: &[[f32; 3]], t: &[f32], out: &mut [f32]) -> f32 {
+    let mut acc = [0.0f32; 8];
+    for &c in rgbs {
+        eval_normalised_f32(table.lookup_f32(black_box(c)), t, &mut out[..t.len()]);
+        consume(&mut acc, &out[..t.len()]);
+    }
+    acc.iter().sum()
+}
+
+fn batch(table: &Table, rgbs: &[[f32; 3]], t: &[f32], out: &mut [f32]) -> f32 {
+    let mut acc = [0.0f32; 8];
+    // Chunks of 256 so the output stays in L1/L2 and is consumed right away.
+    for c in rgbs.chunks(256) {
+        let o = &mut out[..c.len() * t.len()];
+        table.spectra_f32(black_box(c), t, o).unwrap();
+        consume(&mut acc, o);
+    }
+    acc.iter().sum()
+}
+
+fn main() {
+    let table = Table::srgb();
+    let reps: usize = std::env::args()
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(15);
+    let small = colours(1024, 11);
+    let large = colours(1 << 20, 12345);
+    // L1-resident: 1024 colours within one table cell (compute cost only).
+    let tiny: Vec<[f32; 3]> = colours(1024, 3)
+        .iter()
+        .map(|c| c.map(|v| 0.5 + 1e-3 * v))
+        .collect();
+    for n in [32usize, 81] {
+        let wl: Vec<f32> = (0..n)
+            .map(|i| 380.0 + (i as f32 + 0.5) * 400.0 / n as f32)
+            .collect();
+        let t = normalised_wavelengths(&wl);
+        let mut out = vec![0.0f32; 256 * n];
+        type F = fn(&Table, &[[f32; 3]], &[f32], &mut [f32]) -> f32;
+        let cases: [(&str, F, u8); 10] = [
+            ("eval only", eval_only, 1),
+            ("lookup L1", lookup_only, 0),
+            ("lookup L2", lookup_only, 1),
+            ("lookup >L2", lookup_only, 2),
+            ("single L1", single, 0),
+            ("batch  L1", batch, 0),
+            ("single L2", single, 1),
+            ("batch  L2", batch, 1),
+            ("single >L2", single, 2),
+            ("batch  >L2", batch, 2),
+        ];
+        let mut times = vec![Vec::new(); cases.len()];
+        for _ in 0..reps {
+            for (i, (_, f, big)) in cases.iter().enumerate() {
+                let (set, loops) = match big {
+                    0 => (&tiny, 256),
+                    1 => (&small, 256),
+                    _ => (&large, 1),
+                };
+                let start = Instant::now();
+                let mut s = 0.0;
+                for _ in 0..loops {
+                    s += f(table, set, &t, &mut out);
+                }
+                black_box(s);
+                times[i].push(start.elapsed().as_secs_f64() * 1e9 / (set.len() * loops) as f64);
+            }
+        }
+        for (i, (name, _, _)) in cases.iter().enumerate() {
+            let v = &mut times[i];
+            v.sort_by(|a, b| a.partial_cmp(b).unwrap());
+            println!(
+                "{n:3} wl {name}: median {:6.1} ns/RGB (min {:6.1}, max {:6.1})",
+                v[v.len() / 2],
+                v[0],
+                v[v.len() - 1]
+            );
+        }
+    }
+}

@@ -41,6 +41,22 @@ fn lookup_only(table: &Table, rgbs: &[[f32; 3]], _t: &[f32], _out: &mut [f32]) -
     acc.iter().sum()
 }
 
+fn probe_prepare(table: &Table, rgbs: &[[f32; 3]], _t: &[f32], _out: &mut [f32]) -> f32 {
+    let mut acc = [0.0f32; 8];
+    for &c in rgbs {
+        acc[0] += table.probe_prepare(black_box(c));
+    }
+    acc.iter().sum()
+}
+
+fn probe_interp(table: &Table, rgbs: &[[f32; 3]], _t: &[f32], _out: &mut [f32]) -> f32 {
+    let mut acc = [0.0f32; 8];
+    for &c in rgbs {
+        consume(&mut acc, &table.probe_interp(black_box(c)));
+    }
+    acc.iter().sum()
+}
+
 fn eval_only(_table: &Table, rgbs: &[[f32; 3]], t: &[f32], out: &mut [f32]) -> f32 {
     let mut acc = [0.0f32; 8];
     for &c in rgbs {
@@ -94,7 +110,9 @@ fn main() {
         let t = normalised_wavelengths(&wl);
         let mut out = vec![0.0f32; 256 * n];
         type F = fn(&Table, &[[f32; 3]], &[f32], &mut [f32]) -> f32;
-        let cases: [(&str, F, u8); 10] = [
+        let cases: [(&str, F, u8); 12] = [
+            ("prepare L1", probe_prepare, 0),
+            ("interp L1", probe_interp, 0),
             ("eval only", eval_only, 1),
             ("lookup L1", lookup_only, 0),
             ("lookup L2", lookup_only, 1),
@@ -107,8 +125,13 @@ fn main() {
             ("batch  >L2", batch, 2),
         ];
         let mut times = vec![Vec::new(); cases.len()];
+        // JAKOB_CASE=<substring> times only the matching cases (profiling).
+        let only = std::env::var("JAKOB_CASE").unwrap_or_default();
         for _ in 0..reps {
-            for (i, (_, f, big)) in cases.iter().enumerate() {
+            for (i, (name, f, big)) in cases.iter().enumerate() {
+                if !name.contains(only.as_str()) {
+                    continue;
+                }
                 let (set, loops) = match big {
                     0 => (&tiny, 256),
                     1 => (&small, 256),
@@ -125,6 +148,9 @@ fn main() {
         }
         for (i, (name, _, _)) in cases.iter().enumerate() {
             let v = &mut times[i];
+            if v.is_empty() {
+                continue;
+            }
             v.sort_by(|a, b| a.partial_cmp(b).unwrap());
             println!(
                 "{n:3} wl {name}: median {:6.1} ns/RGB (min {:6.1}, max {:6.1})",

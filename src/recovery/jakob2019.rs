@@ -771,14 +771,36 @@ pub struct Table {
     resolution: usize,
     /// `coefficients[l][((k · n + j) · n + i)]`, normalised, f32.
     coefficients: [Vec<[f32; 3]>; 3],
-    /// Each node's reflectance at [`SAMPLE_WAVELENGTHS`] over z, padded
-    /// with a 0: what the lookup interpolates (see [`Table::lookup`]).
-    premultiplied: [Vec<[f32; 4]>; 3],
+    /// What the lookup reads ([`Node`]: each node's R / z at
+    /// [`SAMPLE_WAVELENGTHS`] with its finite differences), same index.
+    nodes: [Vec<Node>; 3],
     inverse: [[f64; 3]; 3],
     inverse_f32: [[f32; 3]; 3],
     /// The z axis (largest channel) and the x, y axes (the other two / z).
     z_axis: Axis,
     xy_axis: Axis,
+}
+
+/// One table node as the lookup reads it: f = R / z at the three sample
+/// wavelengths q, and `d[q][m]`, m = dx + 2 dy + 4 dz ∈ 1..8, the central
+/// differences Δx^dx Δy^dy Δz^dz f, Δ f_i = f_{i+1} − f_{i−1} (indices
+/// clamped to the axis, so one-sided at its ends), as f16 bits (`d[q][0]`
+/// is 0).
+///
+/// Why: the tricubic interpolant (cubic Hermite with finite-difference
+/// tangents on each axis, [`Table::lookup`]) is a sum over the cell's eight
+/// corners of f and these seven differences times products of 1-D Hermite
+/// basis functions, so a lookup reads the 8 corner nodes — one cache line
+/// each, in 4 pairs of x neighbours — instead of the 4 × 4 × 4 nodes around
+/// the point (about 28 lines).  The differences enter with weights ≤ 0.15
+/// (first order) down to ≤ 0.003 (third), so f16's 2⁻¹¹ relative rounding
+/// is far below the interpolation error, while f keeps f32 (24 bits).
+/// 64 bytes, aligned to a cache line.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C, align(64))]
+struct Node {
+    f: [f32; 4],
+    d: [[u16; 8]; 3],
 }
 
 /// Cells of an axis's locator: the interval of a value in [0, 1] is found
@@ -802,7 +824,7 @@ struct Axis {
 impl Axis {
     fn new(nodes: Vec<f32>) -> Self {
         let n = nodes.len();
-        let cells = (0..=AXIS_CELLS)
+        let cells: Vec<u16> = (0..=AXIS_CELLS)
             .map(|m| {
                 let v = (m as f64 / AXIS_CELLS as f64) as f32;
                 nodes[1..n - 1].partition_point(|&s| s <= v) as u16
@@ -827,19 +849,26 @@ impl Axis {
         }
     }
 
-    /// Cubic Hermite weights of `v` ∈ [0, 1] on the four nodes around it
-    /// (indices clamped to the axis), with the interval k ∈ [0, n − 2].
+    /// The interval k ∈ [0, n − 2] of `v` ∈ [0, 1] and the cubic Hermite
+    /// basis there ([`hermite_basis`]).
     #[inline(always)]
-    fn weights(&self, v: f32) -> (usize, [f32; 4], [usize; 4]) {
+    fn basis(&self, v: f32) -> (usize, [f32; 4]) {
+        // NaN → 0 and [0, 1], so the cell index is in 0..=AXIS_CELLS.
+        let v = v.max(0.0).min(1.0);
         let n = self.nodes.len();
-        let mut k = self.cells[(v * AXIS_CELLS as f32) as usize] as usize;
+        // SAFETY: v · AXIS_CELLS ∈ [0, AXIS_CELLS] is finite and fits in
+        // u32 (no saturating conversion in the per-texel path).
+        let m = unsafe { (v * AXIS_CELLS as f32).to_int_unchecked::<u32>() } as usize;
+        let mut k = self.cells[m] as usize;
+        // Almost always no step (a node inside the cell is rare except
+        // where the nodes crowd): a predicted branch keeps the node load
+        // off the lookup's dependency chain, which branch-free steps don't.
         while k < n - 2 && self.nodes[k + 1] <= v {
             k += 1;
         }
         let [inv_h, t0, t1] = self.intervals[k];
-        let d = ((v - self.nodes[k]) * inv_h).clamp(0.0, 1.0);
-        let (w, i) = hermite_weights(d, t0, t1, k, n);
-        (k, w, i)
+        let d = ((v - self.nodes[k]) * inv_h).max(0.0).min(1.0);
+        (k, hermite_basis(d, t0, t1))
     }
 }
 
@@ -865,22 +894,21 @@ fn vandermonde_inverse(t: [f64; 3]) -> [[f64; 3]; 3] {
     inv
 }
 
-/// Cubic Hermite weights on the four nodes k − 1 … k + 2 (indices clamped
-/// to the table) at local position `d` ∈ [0, 1] of interval k; `t0`, `t1`
-/// scale the finite-difference tangents at nodes k and k + 1 (½ on a
-/// uniform grid: Catmull-Rom; 1 at the table's edges: one-sided).
+/// The cubic Hermite basis at local position `d` ∈ [0, 1] of interval k,
+/// on [f_k, Δ_k, f_{k+1}, Δ_{k+1}] (Δ_i = f_{i+1} − f_{i−1}, indices
+/// clamped): p(d) = h₀₀ f_k + h₁₀ t0 Δ_k + h₀₁ f_{k+1} + h₁₁ t1 Δ_{k+1}.
+/// `t0`, `t1` ([`Axis`]'s intervals) turn a difference into the tangent in
+/// units of the interval (½ on a uniform grid: Catmull-Rom; 1 at the
+/// table's edges: one-sided).
 #[inline(always)]
-fn hermite_weights(d: f32, t0: f32, t1: f32, k: usize, n: usize) -> ([f32; 4], [usize; 4]) {
+fn hermite_basis(d: f32, t0: f32, t1: f32) -> [f32; 4] {
     let d2 = d * d;
     let d3 = d2 * d;
     let h00 = 2.0 * d3 - 3.0 * d2 + 1.0;
     let h10 = d3 - 2.0 * d2 + d;
     let h01 = 3.0 * d2 - 2.0 * d3;
     let h11 = d3 - d2;
-    (
-        [-h10 * t0, h00 - h11 * t1, h01 + h10 * t0, h11 * t1],
-        [k.saturating_sub(1), k, k + 1, (k + 2).min(n - 1)],
-    )
+    [h00, h10 * t0, h01, h11 * t1]
 }
 
 /// S⁻¹(u) = (2u − 1) / (2 √(u (1 − u))), clamped to ±1e7; one body for
@@ -954,34 +982,20 @@ impl Table {
         }
         let t = sample_t();
         let zs = z_scale(resolution);
-        let n2 = resolution * resolution;
-        let premultiplied = std::array::from_fn(|l| {
-            let part: &Vec<[f32; 3]> = &coefficients[l];
-            (0..part.len())
-                .map(|idx| {
-                    // R / z, not R: towards black R / z tends to a
-                    // constant shape (the sigmoid's tail, S(q) ≈ 1 / 4q², so
-                    // c ∝ 1/√z keeps it), which interpolates along z almost
-                    // exactly.  Node 0 (black) takes node 1's: the limit.
-                    let k = (idx / n2).max(1);
-                    let [a, b, c] = part[k * n2 + idx % n2].map(f64::from);
-                    let z = zs[k] as f64;
-                    let [r0, r1, r2] = t.map(|t| (sigmoid((a * t + b) * t + c) / z) as f32);
-                    // Padded to four: a run of four nodes is 16 floats,
-                    // one AVX-512 vector (two AVX2 ones).
-                    [r0, r1, r2, 0.0]
-                })
-                .collect()
-        });
+        let nodes = std::array::from_fn(|l| build_nodes(&coefficients[l], resolution, &zs, t));
         let inverse = vandermonde_inverse(t);
+        let (z_axis, xy_axis) = (
+            Axis::new(z_scale(resolution)),
+            Axis::new(xy_scale(resolution)),
+        );
         Ok(Table {
             resolution,
             coefficients,
-            premultiplied,
+            nodes,
             inverse,
             inverse_f32: inverse.map(|r| r.map(|v| v as f32)),
-            z_axis: Axis::new(z_scale(resolution)),
-            xy_axis: Axis::new(xy_scale(resolution)),
+            z_axis,
+            xy_axis,
         })
     }
 
@@ -1160,6 +1174,21 @@ impl Table {
         self.lookup_f32_with(rgb, Kernel::best())
     }
 
+    #[doc(hidden)]
+    pub fn probe_prepare(&self, rgb: [f32; 3]) -> f32 {
+        match self.prepare(rgb) {
+            Prepared::Black(l) => l as f32,
+            Prepared::Cell(c) => c.basis.iter().flatten().sum::<f32>() + c.base as f32,
+        }
+    }
+    #[doc(hidden)]
+    pub fn probe_interp(&self, rgb: [f32; 3]) -> [f32; 3] {
+        match self.interpolate(rgb, Kernel::best()) {
+            Interpolated::Black(_) => [0.0; 3],
+            Interpolated::Values { u, .. } => u,
+        }
+    }
+
     /// Reflectances of many linear RGB (clamped to [0, 1], as
     /// [`lookup`](Self::lookup)) at the normalised wavelengths `t`
     /// ([`normalised_wavelengths`]): spectrum i is
@@ -1190,19 +1219,27 @@ impl Table {
     }
 
     /// # Safety
-    /// The CPU must support AVX2 and FMA.
+    /// The CPU must support AVX2, FMA and F16C.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
+    #[target_feature(enable = "avx2,fma,f16c")]
     unsafe fn spectra_avx2(&self, rgbs: &[[f32; 3]], t: &[f32], out: &mut [f32]) {
-        // Software-pipelined: lookup i + 1 is prepared and its table lines
-        // prefetched before lookup i reads the table.
-        let mut next = rgbs.first().map(|rgb| self.prepare(*rgb));
-        for (i, o) in out.chunks_exact_mut(t.len()).enumerate() {
-            let Some(current) = next.take() else { break };
-            next = rgbs.get(i + 1).map(|rgb| self.prepare(*rgb));
-            if let Some(n) = &next {
-                n.prefetch();
+        // Software-pipelined: lookup i + AHEAD is prepared and its table
+        // lines prefetched before lookup i reads the table, so the table's
+        // latency (L3 for random colours) overlaps the work in between.
+        const AHEAD: usize = 4;
+        let prepare = |i: usize| {
+            let p = rgbs.get(i).map(|rgb| self.prepare(*rgb));
+            if let Some(p) = &p {
+                p.prefetch();
             }
+            p
+        };
+        let mut ahead: [Option<Prepared>; AHEAD] = std::array::from_fn(prepare);
+        for (i, o) in out.chunks_exact_mut(t.len()).enumerate() {
+            let Some(current) = ahead[i % AHEAD].take() else {
+                break;
+            };
+            ahead[i % AHEAD] = prepare(i + AHEAD);
             let c = self.finish_f32(self.combine(current, Kernel::Avx2));
             // SAFETY: AVX2 + FMA (caller).
             unsafe { eval_normalised_avx2(c, t, o) };
@@ -1234,26 +1271,44 @@ impl Table {
         self.combine(self.prepare(rgb), kernel)
     }
 
+    /// The largest channel, clamped RGB and z = its value: the start of
+    /// both prepares.
+    #[inline(always)]
+    fn largest(rgb: [f32; 3]) -> (usize, [f32; 3]) {
+        let rgb = rgb.map(|v| v.max(0.0).min(1.0)); // NaN → 0
+        let [r, g, b] = rgb;
+        // pbrt's choice (r > g ? (r > b ? R : B) : (g > b ? G : B)) without
+        // branches, which mispredict on random colours.
+        let red = (r > g) & (r > b);
+        let green = (r <= g) & (g > b);
+        (2 - 2 * red as usize - green as usize, rgb)
+    }
+
     /// Everything of a lookup before the table is read: the largest
-    /// channel, the interpolation weights and where the 16 runs are.
+    /// channel, the cell and the Hermite basis on each axis.
     #[inline(always)]
     fn prepare(&self, rgb: [f32; 3]) -> Prepared<'_> {
-        let rgb = rgb.map(|v| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) });
-        let [r, g, b] = rgb;
-        let l = if r > g {
-            if r > b { 0 } else { 2 }
-        } else if g > b {
-            1
-        } else {
-            2
-        };
+        let (l, rgb) = Self::largest(rgb);
         let z = rgb[l];
         if z <= 1e-10 {
             return Prepared::Black(l);
         }
         let (x, y) = (rgb[(l + 1) % 3] / z, rgb[(l + 2) % 3] / z);
-        let (runs, flat) = tricubic_runs(self, l, x, y, z);
-        Prepared::Runs { runs, flat, z }
+        let n = self.resolution;
+        let (i, bx) = self.xy_axis.basis(x);
+        let (j, by) = self.xy_axis.basis(y);
+        let (k, bz) = self.z_axis.basis(z);
+        let nodes = &self.nodes[l];
+        let base = (k * n + j) * n + i;
+        // i, j, k ≤ n − 2, so the far corner base + n² + n + 1 is a node.
+        assert!(base + n * n + n + 1 < nodes.len());
+        Prepared::Cell(Cell {
+            nodes,
+            base,
+            n,
+            basis: [bx, by, bz],
+            z,
+        })
     }
 
     /// The table read and summed by `kernel`.
@@ -1261,46 +1316,43 @@ impl Table {
     fn combine(&self, prepared: Prepared<'_>, kernel: Kernel) -> Interpolated {
         match prepared {
             Prepared::Black(l) => Interpolated::Black(l),
-            Prepared::Runs { runs, flat, z } => {
+            Prepared::Cell(cell) => {
                 let u = match kernel {
                     // SAFETY: Kernel::Avx2 is only chosen where the CPU has
-                    // AVX2 and FMA (Kernel::best); every run is inside
-                    // `flat` (asserted by tricubic_runs).
+                    // AVX2 and FMA (Kernel::best); the corners are inside
+                    // the table (asserted by prepare).
                     #[cfg(target_arch = "x86_64")]
-                    Kernel::Avx2 => unsafe { runs.combine_avx2(flat) },
-                    _ => runs.combine(flat),
+                    Kernel::Avx2 => unsafe { cell.sum_avx2() },
+                    _ => cell.sum(),
                 };
-                Interpolated::Values { u, z }
+                Interpolated::Values { u, z: cell.z }
             }
         }
     }
 }
 
-/// A lookup up to the table read ([`Table::prepare`]).  Kept by value on
-/// the stack for one iteration: boxing the large variant would put an
-/// allocation in the per-texel loop.
-#[allow(clippy::large_enum_variant)]
+/// A lookup up to the table read ([`Table::prepare`]).
 enum Prepared<'t> {
     Black(usize),
-    Runs { runs: Runs, flat: &'t [f32], z: f32 },
+    Cell(Cell<'t>),
 }
 
 impl Prepared<'_> {
-    /// Ask for the runs' cache lines (the batch path reads them one lookup
-    /// later, so the table's latency overlaps the previous lookup's work).
+    /// Ask for the corners' cache lines (the batch path reads them a few
+    /// lookups later, so the table's latency overlaps other work).
     #[inline(always)]
     fn prefetch(&self) {
         #[cfg(target_arch = "x86_64")]
-        if let Prepared::Runs { runs, flat, .. } = self {
+        if let Prepared::Cell(cell) = self {
             use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
-            for &o in &runs.offsets {
-                // A prefetch never faults; the offsets are inside `flat`.
-                let p = flat[o..o + 16].as_ptr();
-                // SAFETY: prefetching is a hint; `p` and `p + 15` point into
-                // `flat`, and SSE is part of x86_64.
+            for pair in [0, cell.n, cell.n * cell.n, cell.n * cell.n + cell.n] {
+                // Two x neighbours: two cache lines.
+                let p = cell.nodes[cell.base + pair..][..2].as_ptr().cast::<u8>();
+                // SAFETY: prefetching is a hint; p .. p + 127 are inside
+                // the two nodes, and SSE is part of x86_64.
                 unsafe {
                     _mm_prefetch::<_MM_HINT_T0>(p.cast());
-                    _mm_prefetch::<_MM_HINT_T0>(p.add(15).cast());
+                    _mm_prefetch::<_MM_HINT_T0>(p.add(64).cast());
                 }
             }
         }
@@ -1334,133 +1386,208 @@ enum Interpolated {
     Values { u: [f32; 3], z: f32 },
 }
 
-/// The interpolated R / z at [`SAMPLE_WAVELENGTHS`] for largest channel `l`
-/// at (x, y, z): cubic Hermite on each axis over the 4 × 4 × 4 nodes
-/// around the point, each value limited to its cell's eight corner values
-/// (the cubic may overshoot where R changes steeply; the limit keeps it
-/// inside (0, 1) and off the sigmoid's tails).  f32 throughout, as the
-/// table.
-#[inline(always)]
-fn tricubic_runs(table: &Table, l: usize, x: f32, y: f32, z: f32) -> (Runs, &[f32]) {
-    let n = table.resolution;
-    let (xi, wx, ix) = table.xy_axis.weights(x);
-    let (yi, wy, iy) = table.xy_axis.weights(y);
-    let (zi, wz, iz) = table.z_axis.weights(z);
-    // The four x nodes as one contiguous run of 16 values from `start`.
-    let start = xi.saturating_sub(1).min(n - 4);
-    let mut wx_run = [0.0f32; 4];
-    for c in 0..4 {
-        wx_run[ix[c] - start] += wx[c];
-    }
-    let mut runs = Runs {
-        offsets: [0; 16],
-        weights: [0.0; 16],
-        wx: wx_run,
-        corner: 4 * (xi - start),
-    };
-    for a in 0..4 {
-        for b in 0..4 {
-            runs.weights[4 * a + b] = wz[a] * wy[b];
-            runs.offsets[4 * a + b] = 4 * ((iz[a] * n + iy[b]) * n + start);
-        }
-    }
-    debug_assert!(iz[1] == zi && iy[1] == yi);
-    let flat = table.premultiplied[l].as_flattened();
-    // Every run is inside the table (start ≤ n − 4, indices clamped); the
-    // last is the furthest.
-    assert!(runs.offsets[15] + 16 <= flat.len());
-    (runs, flat)
-}
-
-/// AVX2 + FMA present and not turned off by `PRISM_SIMD` (see
+/// AVX2 + FMA (+ F16C, which every AVX2 CPU has, for the table's f16
+/// differences) present and not turned off by `PRISM_SIMD` (see
 /// [`crate::simd::level`]: the override can only lower the level, so tests
 /// can run both paths).
 #[cfg(target_arch = "x86_64")]
+#[inline]
 fn use_avx2() -> bool {
-    crate::simd::level() >= crate::simd::Level::Avx2
+    crate::simd::level() >= crate::simd::Level::Avx2 && std::arch::is_x86_feature_detected!("f16c")
 }
 
-/// The 16 runs of four nodes (× 4 values) of one tricubic lookup.
-struct Runs {
-    /// Start of each (z, y) run in the flat table, z-major.
-    offsets: [usize; 16],
-    /// Its z · y weight.
-    weights: [f32; 16],
-    /// The x weights of the run's four nodes.
-    wx: [f32; 4],
-    /// Offset in a run of the cell's first corner node (x interval).
-    corner: usize,
+/// One tricubic lookup's cell: the eight corner nodes from `base` (corner
+/// a + 2b + 4c at base + a + b n + c n²) and the Hermite basis on x, y, z.
+struct Cell<'t> {
+    nodes: &'t [Node],
+    base: usize,
+    n: usize,
+    /// [`hermite_basis`] on x, y, z: corner bit a, difference bit d → [2a + d].
+    basis: [[f32; 4]; 3],
+    z: f32,
 }
 
-impl Runs {
-    /// The scalar reference: Σ_runs w · run, then Σ_x wx · node, limited to
-    /// the cell's corners (runs 5, 6, 9, 10: z, y nodes k, k + 1).
-    fn combine(&self, flat: &[f32]) -> [f32; 3] {
-        let mut acc = [0.0f32; 16];
-        for (&o, &w) in self.offsets.iter().zip(&self.weights) {
-            for (s, v) in acc.iter_mut().zip(&flat[o..o + 16]) {
-                *s += w * v;
-            }
-        }
+impl Cell<'_> {
+    /// Node of corner a + 2b + 4c.
+    #[inline(always)]
+    fn corner(&self, corner: usize) -> &Node {
+        let n = self.n;
+        &self.nodes[self.base + (corner & 1) + ((corner >> 1) & 1) * n + (corner >> 2) * n * n]
+    }
+
+    /// The scalar reference: R / z at the three sample wavelengths,
+    /// Σ_corners Σ_m bx[2a + dx] · (by[2b + dy] · bz[2c + dz]) · node[q][m],
+    /// each limited to its eight corner values (the cubic may overshoot
+    /// where R changes steeply; the limit keeps it inside (0, 1) and off
+    /// the sigmoid's tails).
+    fn sum(&self) -> [f32; 3] {
+        let [bx, by, bz] = self.basis;
         let mut out = [0.0f32; 3];
-        for c in 0..4 {
-            for q in 0..3 {
-                out[q] += self.wx[c] * acc[4 * c + q];
-            }
-        }
         let (mut lo, mut hi) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
-        for r in [5, 6, 9, 10] {
-            let o = self.offsets[r] + self.corner;
+        for corner in 0..8 {
+            let (a, b, c) = (corner & 1, (corner >> 1) & 1, corner >> 2);
+            let node = self.corner(corner);
+            for m in 0..8 {
+                let w = bx[2 * a + (m & 1)] * (by[2 * b + ((m >> 1) & 1)] * bz[2 * c + (m >> 2)]);
+                for q in 0..3 {
+                    let v = if m == 0 {
+                        node.f[q]
+                    } else {
+                        half::f16::from_bits(node.d[q][m]).to_f32()
+                    };
+                    out[q] += w * v;
+                }
+            }
             for q in 0..3 {
-                lo[q] = lo[q].min(flat[o + q]).min(flat[o + 4 + q]);
-                hi[q] = hi[q].max(flat[o + q]).max(flat[o + 4 + q]);
+                lo[q] = lo[q].min(node.f[q]);
+                hi[q] = hi[q].max(node.f[q]);
             }
         }
         [0, 1, 2].map(|q| out[q].clamp(lo[q], hi[q]))
     }
 
-    /// [`combine`](Self::combine) on AVX2 + FMA: a run is two 8-wide
-    /// vectors, so the 64-node sum is 32 FMAs.
+    /// [`sum`](Self::sum) on AVX2 + FMA + F16C: the eight m of a node's q
+    /// are one vector, so the lookup is 24 FMAs.
     ///
     /// # Safety
-    /// The CPU must support AVX2 and FMA, and `offsets[r] + 16 ≤ flat.len()`.
+    /// The CPU must support AVX2, FMA and F16C.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
+    #[target_feature(enable = "avx2,fma,f16c")]
     #[inline]
-    unsafe fn combine_avx2(&self, flat: &[f32]) -> [f32; 3] {
+    unsafe fn sum_avx2(&self) -> [f32; 3] {
         use std::arch::x86_64::*;
-        let p = flat.as_ptr();
-        // Two accumulator pairs (even and odd runs): half the FMA
-        // dependency chain.
-        let mut acc = [_mm256_setzero_ps(); 4];
-        for r in 0..16 {
-            let w = _mm256_set1_ps(self.weights[r]);
-            // SAFETY: offsets[r] + 16 ≤ flat.len() (caller).
-            let q = unsafe { p.add(self.offsets[r]) };
-            let k = 2 * (r & 1);
-            acc[k] = _mm256_fmadd_ps(w, unsafe { _mm256_loadu_ps(q) }, acc[k]);
-            acc[k + 1] = _mm256_fmadd_ps(w, unsafe { _mm256_loadu_ps(q.add(8)) }, acc[k + 1]);
+        // Lane m of corner (a, b, c)'s weight: bx[2a + (m & 1)] ·
+        // (by[2b + (m >> 1 & 1)] · bz[2c + (m >> 2)]), each factor a
+        // permutation of its axis's four basis values.
+        let axis = |v: [f32; 4]| {
+            // SAFETY: v holds four f32; the upper half is never selected.
+            _mm256_castps128_ps256(unsafe { _mm_loadu_ps(v.as_ptr()) })
+        };
+        let pick = |v: __m256, idx: [i32; 8]| {
+            // SAFETY: idx holds eight i32.
+            _mm256_permutevar8x32_ps(v, unsafe { _mm256_loadu_si256(idx.as_ptr().cast()) })
+        };
+        let [bx, by, bz] = self.basis.map(axis);
+        let x = [
+            pick(bx, [0, 1, 0, 1, 0, 1, 0, 1]),
+            pick(bx, [2, 3, 2, 3, 2, 3, 2, 3]),
+        ];
+        let y = [
+            pick(by, [0, 0, 1, 1, 0, 0, 1, 1]),
+            pick(by, [2, 2, 3, 3, 2, 2, 3, 3]),
+        ];
+        let z = [
+            pick(bz, [0, 0, 0, 0, 1, 1, 1, 1]),
+            pick(bz, [2, 2, 2, 2, 3, 3, 3, 3]),
+        ];
+        let yz = [
+            [y[0], y[1]].map(|y| _mm256_mul_ps(y, z[0])),
+            [y[0], y[1]].map(|y| _mm256_mul_ps(y, z[1])),
+        ];
+        // The differences (lanes 1..8; lane 0 is 0) in `acc`, the values
+        // f (lanes q) times lane 0 of the weight in `acc_f`; two sets
+        // (corners with c = 0, 1) halve the FMA dependency chains.
+        let mut acc = [[_mm256_setzero_ps(); 3]; 2];
+        let mut acc_f = [_mm_setzero_ps(); 2];
+        let (mut lo, mut hi) = (_mm_set1_ps(f32::INFINITY), _mm_set1_ps(f32::NEG_INFINITY));
+        for corner in 0..8 {
+            let (a, b, c) = (corner & 1, (corner >> 1) & 1, corner >> 2);
+            let w = _mm256_mul_ps(x[a], yz[c][b]);
+            let node = self.corner(corner);
+            for (q, acc) in acc[c].iter_mut().enumerate() {
+                // SAFETY: d[q] is eight u16 (16 bytes, aligned to 16).
+                let d = _mm256_cvtph_ps(unsafe { _mm_load_si128(node.d[q].as_ptr().cast()) });
+                *acc = _mm256_fmadd_ps(w, d, *acc);
+            }
+            // SAFETY: f is four f32, aligned to 16.
+            let f = unsafe { _mm_load_ps(node.f.as_ptr()) };
+            acc_f[c] = _mm_fmadd_ps(_mm_broadcastss_ps(_mm256_castps256_ps128(w)), f, acc_f[c]);
+            lo = _mm_min_ps(lo, f);
+            hi = _mm_max_ps(hi, f);
         }
-        let lo = _mm256_add_ps(acc[0], acc[2]);
-        let hi = _mm256_add_ps(acc[1], acc[3]);
-        let wx = |c: usize| _mm_set1_ps(self.wx[c]);
-        let mut out = _mm_mul_ps(wx(0), _mm256_castps256_ps128(lo));
-        out = _mm_fmadd_ps(wx(1), _mm256_extractf128_ps::<1>(lo), out);
-        out = _mm_fmadd_ps(wx(2), _mm256_castps256_ps128(hi), out);
-        out = _mm_fmadd_ps(wx(3), _mm256_extractf128_ps::<1>(hi), out);
-        // Corners: 8 values (two nodes) from each of runs 5, 6, 9, 10.
-        // SAFETY: corner + 8 ≤ 16 (the cell's nodes are in the run).
-        let corner = |r: usize| unsafe { _mm256_loadu_ps(p.add(self.offsets[r] + self.corner)) };
-        let (c5, c6, c9, c10) = (corner(5), corner(6), corner(9), corner(10));
-        let mn = _mm256_min_ps(_mm256_min_ps(c5, c6), _mm256_min_ps(c9, c10));
-        let mx = _mm256_max_ps(_mm256_max_ps(c5, c6), _mm256_max_ps(c9, c10));
-        let mn = _mm_min_ps(_mm256_castps256_ps128(mn), _mm256_extractf128_ps::<1>(mn));
-        let mx = _mm_max_ps(_mm256_castps256_ps128(mx), _mm256_extractf128_ps::<1>(mx));
-        let out = _mm_min_ps(_mm_max_ps(out, mn), mx);
-        let mut v = [0.0f32; 4];
-        // SAFETY: v has room for four f32.
-        unsafe { _mm_storeu_ps(v.as_mut_ptr(), out) };
-        [v[0], v[1], v[2]]
+        let acc = [0, 1, 2].map(|q| _mm256_add_ps(acc[0][q], acc[1][q]));
+        let acc_f = _mm_add_ps(acc_f[0], acc_f[1]);
+        // Horizontal sums of the three: [Σ0, Σ1, Σ2, Σ2].
+        let s01 = _mm256_hadd_ps(acc[0], acc[1]);
+        let s22 = _mm256_hadd_ps(acc[2], acc[2]);
+        let s = _mm256_hadd_ps(s01, s22);
+        let s = _mm_add_ps(_mm256_castps256_ps128(s), _mm256_extractf128_ps::<1>(s));
+        let s = _mm_min_ps(_mm_max_ps(_mm_add_ps(s, acc_f), lo), hi);
+        let mut u = [0.0f32; 4];
+        // SAFETY: u has room for four f32.
+        unsafe { _mm_storeu_ps(u.as_mut_ptr(), s) };
+        [u[0], u[1], u[2]]
+    }
+}
+
+/// The [`Node`]s of one largest channel from its normalised coefficients
+/// (index `(k · n + j) · n + i`), in f64 and rounded once to f32.
+fn build_nodes(part: &[[f32; 3]], n: usize, zs: &[f32], t: [f64; 3]) -> Vec<Node> {
+    let n2 = n * n;
+    // values[m][q]: m = 0 is R / z, not R: towards black R / z tends to a
+    // constant shape (the sigmoid's tail, S(q) ≈ 1 / 4q², so c ∝ 1/√z keeps
+    // it), which interpolates along z almost exactly.  Node 0 (black) takes
+    // node 1's: the limit.
+    let f0: [Vec<f64>; 3] = std::array::from_fn(|q| {
+        (0..part.len())
+            .map(|idx| {
+                let k = (idx / n2).max(1);
+                let [a, b, c] = part[k * n2 + idx % n2].map(f64::from);
+                sigmoid((a * t[q] + b) * t[q] + c) / zs[k] as f64
+            })
+            .collect()
+    });
+    let mut values = vec![f0];
+    for m in 1..8usize {
+        // Difference m is the one without its lowest axis, differenced
+        // along that axis (stride 1, n, n² for x, y, z).
+        let stride = n.pow(m.trailing_zeros());
+        let from = &values[m & (m - 1)];
+        let next: [Vec<f64>; 3] = std::array::from_fn(|q| {
+            (0..part.len())
+                .map(|idx| {
+                    let i = (idx / stride) % n;
+                    let lo = if i > 0 { idx - stride } else { idx };
+                    let hi = if i + 1 < n { idx + stride } else { idx };
+                    from[q][hi] - from[q][lo]
+                })
+                .collect()
+        });
+        values.push(next);
+    }
+    let mut nodes = Vec::with_capacity(part.len());
+    huge_pages(&mut nodes);
+    nodes.extend((0..part.len()).map(|idx| Node {
+        f: std::array::from_fn(|q| if q < 3 { values[0][q][idx] as f32 } else { 0.0 }),
+        d: std::array::from_fn(|q| {
+            std::array::from_fn(|m| {
+                if m == 0 {
+                    0
+                } else {
+                    half::f16::from_f64(values[m][q][idx]).to_bits()
+                }
+            })
+        }),
+    }));
+    nodes
+}
+
+/// Ask the kernel to back the (not yet touched) capacity of `v` with 2 MiB
+/// pages where it can: a lookup touches 4 far-apart places of a ~17 MB part,
+/// and with 4 KiB pages each is a TLB miss.  A hint: nothing changes if
+/// transparent huge pages are off.
+fn huge_pages<T>(v: &mut Vec<T>) {
+    #[cfg(target_os = "linux")]
+    {
+        const HUGE: usize = 2 << 20;
+        let start = v.as_mut_ptr() as usize;
+        let end = start + v.capacity() * std::mem::size_of::<T>();
+        let (a, b) = (start.div_ceil(HUGE) * HUGE, end / HUGE * HUGE);
+        if a < b {
+            // SAFETY: [a, b) is inside v's allocation; MADV_HUGEPAGE only
+            // changes how it is backed, not its contents.
+            unsafe { libc::madvise(a as *mut libc::c_void, b - a, libc::MADV_HUGEPAGE) };
+        }
     }
 }
 

@@ -9,7 +9,11 @@
 //!   allocation-free per-texel path.
 //! * `jakob2019_eval`: Jakob-Hanika table lookup + the sigmoid at 32 and 81
 //!   wavelengths (f64 and f32), the renderer's per-texel path (issue 4
-//!   target ≤ 100 ns per RGB at 32 wavelengths).
+//!   target ≤ 100 ns per RGB at 32 wavelengths): f32 single-RGB as
+//!   `lookup_f32` + `eval_normalised_f32` (`texel_`) and fused
+//!   `spectrum_f32` (`texel_spectrum_`), and batch `spectra_f32`.
+//! * `jakob2019_per_rgb`: the f32 single-RGB and batch paths as time per
+//!   RGB, on an L2-resident set and on 2^20 colours (beyond L2).
 
 use std::hint::black_box;
 use std::time::Duration;
@@ -132,6 +136,14 @@ fn jakob_eval(c: &mut Criterion) {
                 }
             })
         });
+        g.bench_function(format!("texel_spectrum_{n}_f32"), |b| {
+            b.iter(|| {
+                for &c in &rgb32 {
+                    table.spectrum_f32(black_box(c), &t, &mut out32);
+                    black_box(&out32);
+                }
+            })
+        });
         let mut batch = vec![0.0f32; rgb32.len() * n];
         g.bench_function(format!("texel_batch_{n}_f32"), |b| {
             b.iter(|| {
@@ -145,12 +157,65 @@ fn jakob_eval(c: &mut Criterion) {
     g.finish();
 }
 
+/// Time per RGB (criterion's "time" is one RGB) of the Jakob-Hanika f32
+/// per-texel path — single-RGB `Table::spectrum_f32` and batch
+/// `Table::spectra_f32` — on an L2-resident set (the same 1024 random
+/// colours over and over: the table lines they touch fit in L2) and beyond
+/// L2 (2^20 distinct random colours, 1024 a sample, so each lookup reads
+/// the table from L3 or memory).  Issue 4's target: ≤ 100 ns at 32
+/// wavelengths.
+fn jakob_per_rgb(c: &mut Criterion) {
+    let table = Jakob2019::srgb().table();
+    let to32 =
+        |v: Vec<[f64; 3]>| -> Vec<[f32; 3]> { v.iter().map(|c| c.map(|v| v as f32)).collect() };
+    let l2 = to32(colours(BATCH, 11));
+    let beyond = to32(colours(1 << 20, 13));
+    let mut g = c.benchmark_group("jakob2019_per_rgb");
+    for n in [32, 81] {
+        let wl: Vec<f32> = stratified(n).iter().map(|&v| v as f32).collect();
+        let t = normalised_wavelengths(&wl);
+        let mut out = vec![0.0f32; n];
+        let mut batch = vec![0.0f32; BATCH * n];
+        for (set, rgbs) in [("l2", &l2), ("beyond_l2", &beyond)] {
+            let chunks = rgbs.len() / BATCH;
+            let mut next = 0;
+            // Each sample is the next 1024 colours of the set; the time
+            // returned is per RGB.
+            let mut per_rgb = |b: &mut criterion::Bencher, run: &mut dyn FnMut(&[[f32; 3]])| {
+                b.iter_custom(|iters| {
+                    let start = std::time::Instant::now();
+                    for _ in 0..iters {
+                        run(&rgbs[next * BATCH..][..BATCH]);
+                        next = (next + 1) % chunks;
+                    }
+                    start.elapsed() / BATCH as u32
+                })
+            };
+            g.bench_function(format!("single_{n}_{set}"), |b| {
+                per_rgb(b, &mut |chunk| {
+                    for &c in chunk {
+                        table.spectrum_f32(black_box(c), &t, &mut out);
+                        black_box(&out);
+                    }
+                })
+            });
+            g.bench_function(format!("batch_{n}_{set}"), |b| {
+                per_rgb(b, &mut |chunk| {
+                    table.spectra_f32(black_box(chunk), &t, &mut batch).unwrap();
+                    black_box(&batch);
+                })
+            });
+        }
+    }
+    g.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default()
         .sample_size(20)
         .warm_up_time(Duration::from_millis(500))
         .measurement_time(Duration::from_secs(2));
-    targets = to_380_780, jakob_eval
+    targets = to_380_780, jakob_eval, jakob_per_rgb
 }
 criterion_main!(benches);

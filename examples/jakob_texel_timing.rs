@@ -1,8 +1,12 @@
 //! Per-texel timing of the Jakob 2019 f32 path (lookup + sigmoid), the
-//! whole spectrum consumed (summed), single-RGB and batch APIs, on an
-//! L2-resident set (the same 1024 colours cycled) and beyond L2 (2^20
-//! distinct colours). Interleaved repeats, medians. `cargo run --release
-//! --example jakob_texel_timing`.
+//! whole spectrum consumed (summed), on an L1-resident set (1024 colours
+//! within 1e-3 of grey 0.5, a few table cells: compute only), an L2-resident set (the same 1024
+//! random colours cycled) and beyond L2 (2^20 distinct random colours):
+//! `lookup_f32` alone, the sigmoid alone, single-RGB `lookup_f32` +
+//! `eval_normalised_f32` ("pair") and `spectrum_f32` ("single"), batch
+//! `spectra_f32` in chunks of 256.  Interleaved repeats, medians:
+//! `cargo run --release --example jakob_texel_timing [repeats]`
+//! (`JAKOB_CASE=<substring>` times only the matching cases).
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -41,22 +45,6 @@ fn lookup_only(table: &Table, rgbs: &[[f32; 3]], _t: &[f32], _out: &mut [f32]) -
     acc.iter().sum()
 }
 
-fn probe_prepare(table: &Table, rgbs: &[[f32; 3]], _t: &[f32], _out: &mut [f32]) -> f32 {
-    let mut acc = [0.0f32; 8];
-    for &c in rgbs {
-        acc[0] += table.probe_prepare(black_box(c));
-    }
-    acc.iter().sum()
-}
-
-fn probe_interp(table: &Table, rgbs: &[[f32; 3]], _t: &[f32], _out: &mut [f32]) -> f32 {
-    let mut acc = [0.0f32; 8];
-    for &c in rgbs {
-        consume(&mut acc, &table.probe_interp(black_box(c)));
-    }
-    acc.iter().sum()
-}
-
 fn eval_only(_table: &Table, rgbs: &[[f32; 3]], t: &[f32], out: &mut [f32]) -> f32 {
     let mut acc = [0.0f32; 8];
     for &c in rgbs {
@@ -71,6 +59,15 @@ fn eval_only(_table: &Table, rgbs: &[[f32; 3]], t: &[f32], out: &mut [f32]) -> f
 }
 
 fn single(table: &Table, rgbs: &[[f32; 3]], t: &[f32], out: &mut [f32]) -> f32 {
+    let mut acc = [0.0f32; 8];
+    for &c in rgbs {
+        table.spectrum_f32(black_box(c), t, &mut out[..t.len()]);
+        consume(&mut acc, &out[..t.len()]);
+    }
+    acc.iter().sum()
+}
+
+fn pair(table: &Table, rgbs: &[[f32; 3]], t: &[f32], out: &mut [f32]) -> f32 {
     let mut acc = [0.0f32; 8];
     for &c in rgbs {
         eval_normalised_f32(table.lookup_f32(black_box(c)), t, &mut out[..t.len()]);
@@ -98,7 +95,7 @@ fn main() {
         .unwrap_or(15);
     let small = colours(1024, 11);
     let large = colours(1 << 20, 12345);
-    // L1-resident: 1024 colours within one table cell (compute cost only).
+    // L1-resident: 1024 colours within a few table cells (compute only).
     let tiny: Vec<[f32; 3]> = colours(1024, 3)
         .iter()
         .map(|c| c.map(|v| 0.5 + 1e-3 * v))
@@ -111,16 +108,16 @@ fn main() {
         let mut out = vec![0.0f32; 256 * n];
         type F = fn(&Table, &[[f32; 3]], &[f32], &mut [f32]) -> f32;
         let cases: [(&str, F, u8); 12] = [
-            ("prepare L1", probe_prepare, 0),
-            ("interp L1", probe_interp, 0),
             ("eval only", eval_only, 1),
             ("lookup L1", lookup_only, 0),
             ("lookup L2", lookup_only, 1),
             ("lookup >L2", lookup_only, 2),
             ("single L1", single, 0),
             ("batch  L1", batch, 0),
+            ("pair   L2", pair, 1),
             ("single L2", single, 1),
             ("batch  L2", batch, 1),
+            ("pair   >L2", pair, 2),
             ("single >L2", single, 2),
             ("batch  >L2", batch, 2),
         ];

@@ -853,7 +853,9 @@ impl Axis {
     /// basis there ([`hermite_basis`]).
     #[inline(always)]
     fn basis(&self, v: f32) -> (usize, [f32; 4]) {
-        // NaN → 0 and [0, 1], so the cell index is in 0..=AXIS_CELLS.
+        // NaN → 0 and [0, 1], so the cell index is in 0..=AXIS_CELLS
+        // (clamp would keep a NaN).
+        #[allow(clippy::manual_clamp)]
         let v = v.max(0.0).min(1.0);
         let n = self.nodes.len();
         // SAFETY: v · AXIS_CELLS ∈ [0, AXIS_CELLS] is finite and fits in
@@ -867,7 +869,7 @@ impl Axis {
             k += 1;
         }
         let [inv_h, t0, t1] = self.intervals[k];
-        let d = ((v - self.nodes[k]) * inv_h).max(0.0).min(1.0);
+        let d = ((v - self.nodes[k]) * inv_h).clamp(0.0, 1.0);
         (k, hermite_basis(d, t0, t1))
     }
 }
@@ -1171,22 +1173,124 @@ impl Table {
     /// once: [`spectra_f32`](Self::spectra_f32).
     #[inline]
     pub fn lookup_f32(&self, rgb: [f32; 3]) -> [f32; 3] {
-        self.lookup_f32_with(rgb, Kernel::best())
+        #[cfg(target_arch = "x86_64")]
+        if Kernel::best() == Kernel::Avx2 {
+            // SAFETY: AVX2, FMA and F16C are present (checked).
+            return unsafe { self.lookup_f32_avx2(rgb) };
+        }
+        self.lookup_f32_with(rgb, Kernel::Scalar)
     }
 
-    #[doc(hidden)]
-    pub fn probe_prepare(&self, rgb: [f32; 3]) -> f32 {
-        match self.prepare(rgb) {
-            Prepared::Black(l) => l as f32,
-            Prepared::Cell(c) => c.basis.iter().flatten().sum::<f32>() + c.base as f32,
+    /// One RGB's reflectance at the normalised wavelengths `t`
+    /// ([`normalised_wavelengths`]) into `out` (the shorter length wins):
+    /// [`lookup_f32`](Self::lookup_f32) then [`eval_normalised_f32`] in one
+    /// CPU dispatch, the per-texel path of a renderer.
+    #[inline]
+    pub fn spectrum_f32(&self, rgb: [f32; 3], t: &[f32], out: &mut [f32]) {
+        #[cfg(target_arch = "x86_64")]
+        if Kernel::best() == Kernel::Avx2 {
+            // SAFETY: AVX2, FMA and F16C are present (checked).
+            return unsafe { self.spectrum_f32_avx2(rgb, t, out) };
         }
+        eval_normalised_f32_scalar(self.lookup_f32_with(rgb, Kernel::Scalar), t, out)
     }
-    #[doc(hidden)]
-    pub fn probe_interp(&self, rgb: [f32; 3]) -> [f32; 3] {
-        match self.interpolate(rgb, Kernel::best()) {
-            Interpolated::Black(_) => [0.0; 3],
-            Interpolated::Values { u, .. } => u,
-        }
+
+    /// # Safety
+    /// The CPU must support AVX2, FMA and F16C.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    unsafe fn spectrum_f32_avx2(&self, rgb: [f32; 3], t: &[f32], out: &mut [f32]) {
+        // SAFETY: AVX2, FMA, F16C (caller).
+        unsafe { self.texel_avx2(self.prepare(rgb), t, out) }
+    }
+
+    /// # Safety
+    /// The CPU must support AVX2, FMA and F16C.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    unsafe fn lookup_f32_avx2(&self, rgb: [f32; 3]) -> [f32; 3] {
+        // SAFETY: AVX2, FMA, F16C (caller).
+        unsafe { self.coefficients_avx2(self.prepare(rgb)) }
+    }
+
+    /// The normalised coefficients of a prepared lookup: the AVX2 sum, then
+    /// [`finish_f32`](Self::finish_f32) in SSE lanes (the same operations
+    /// in the same order, without FMA, so the same result bit for bit).
+    ///
+    /// # Safety
+    /// The CPU must support AVX2, FMA and F16C.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    #[inline]
+    unsafe fn coefficients_avx2(&self, prepared: Prepared<'_>) -> [f32; 3] {
+        let cell = match prepared {
+            Prepared::Black(l) => return self.node(l, 0, 0, 0),
+            Prepared::Cell(cell) => cell,
+        };
+        // SAFETY: AVX2, FMA, F16C (caller).
+        let [a, b, c, _] = lanes(unsafe { self.finish_avx2(cell.sum_lanes_avx2(), cell.z) });
+        [a, b, c]
+    }
+
+    /// [`finish_avx2`](Self::finish_avx2) from an array (for the tests).
+    ///
+    /// # Safety
+    /// The CPU must support AVX2.
+    #[cfg(all(test, target_arch = "x86_64"))]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    unsafe fn finish_lanes_avx2(&self, u: [f32; 3], z: f32) -> [f32; 3] {
+        use std::arch::x86_64::_mm_setr_ps;
+        // SAFETY: AVX2 (caller).
+        let [a, b, c, _] =
+            lanes(unsafe { self.finish_avx2(_mm_setr_ps(u[0], u[1], u[2], 0.5), z) });
+        [a, b, c]
+    }
+
+    /// [`finish_f32`](Self::finish_f32) in SSE lanes: R / z in lanes
+    /// [u0, u1, u2, ·] and z → the normalised coefficients [a, b, c, ·].
+    ///
+    /// # Safety
+    /// The CPU must support AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    #[inline]
+    unsafe fn finish_avx2(
+        &self,
+        u: std::arch::x86_64::__m128,
+        z: f32,
+    ) -> std::arch::x86_64::__m128 {
+        use std::arch::x86_64::*;
+        let u = _mm_mul_ps(u, _mm_set1_ps(z));
+        // S⁻¹(u) = (u − ½) / √(u (1 − u)), ±1e7 where u (1 − u) ≤ 0.
+        let half = _mm_set1_ps(0.5);
+        let q = _mm_mul_ps(u, _mm_sub_ps(_mm_set1_ps(1.0), u));
+        let big = _mm_set1_ps(1.0e7);
+        let x = _mm_div_ps(_mm_sub_ps(u, half), _mm_sqrt_ps(q));
+        let x = _mm_min_ps(_mm_max_ps(x, _mm_set1_ps(-1.0e7)), big);
+        let edge = _mm_blendv_ps(_mm_set1_ps(-1.0e7), big, _mm_cmpge_ps(u, half));
+        let x = _mm_blendv_ps(x, edge, _mm_cmple_ps(q, _mm_setzero_ps()));
+        // Rows of the inverse Vandermonde matrix times x, as columns.
+        let m = &self.inverse_f32;
+        let col = |j: usize| _mm_setr_ps(m[0][j], m[1][j], m[2][j], 0.0);
+        let lane = |j: i32| match j {
+            0 => _mm_shuffle_ps::<0x00>(x, x),
+            1 => _mm_shuffle_ps::<0x55>(x, x),
+            _ => _mm_shuffle_ps::<0xaa>(x, x),
+        };
+        let c = _mm_add_ps(_mm_mul_ps(col(0), lane(0)), _mm_mul_ps(col(1), lane(1)));
+        _mm_add_ps(c, _mm_mul_ps(col(2), lane(2)))
+    }
+
+    /// One texel on AVX2: coefficients, then the sigmoid at `t` into `out`.
+    ///
+    /// # Safety
+    /// The CPU must support AVX2, FMA and F16C.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    #[inline]
+    unsafe fn texel_avx2(&self, prepared: Prepared<'_>, t: &[f32], out: &mut [f32]) {
+        // SAFETY: AVX2, FMA, F16C (caller).
+        unsafe { eval_normalised_avx2(self.coefficients_avx2(prepared), t, out) }
     }
 
     /// Reflectances of many linear RGB (clamped to [0, 1], as
@@ -1240,9 +1344,8 @@ impl Table {
                 break;
             };
             ahead[i % AHEAD] = prepare(i + AHEAD);
-            let c = self.finish_f32(self.combine(current, Kernel::Avx2));
-            // SAFETY: AVX2 + FMA (caller).
-            unsafe { eval_normalised_avx2(c, t, o) };
+            // SAFETY: AVX2, FMA, F16C (caller).
+            unsafe { self.texel_avx2(current, t, o) };
         }
     }
 
@@ -1275,7 +1378,9 @@ impl Table {
     /// both prepares.
     #[inline(always)]
     fn largest(rgb: [f32; 3]) -> (usize, [f32; 3]) {
-        let rgb = rgb.map(|v| v.max(0.0).min(1.0)); // NaN → 0
+        // max, min: NaN → 0 (clamp would keep it).
+        #[allow(clippy::manual_clamp)]
+        let rgb = rgb.map(|v| v.max(0.0).min(1.0));
         let [r, g, b] = rgb;
         // pbrt's choice (r > g ? (r > b ? R : B) : (g > b ? G : B)) without
         // branches, which mispredict on random colours.
@@ -1396,6 +1501,16 @@ fn use_avx2() -> bool {
     crate::simd::level() >= crate::simd::Level::Avx2 && std::arch::is_x86_feature_detected!("f16c")
 }
 
+/// The four lanes of `v`.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn lanes(v: std::arch::x86_64::__m128) -> [f32; 4] {
+    let mut out = [0.0f32; 4];
+    // SAFETY: out has room for four f32; SSE is part of x86_64.
+    unsafe { std::arch::x86_64::_mm_storeu_ps(out.as_mut_ptr(), v) };
+    out
+}
+
 /// One tricubic lookup's cell: the eight corner nodes from `base` (corner
 /// a + 2b + 4c at base + a + b n + c n²) and the Hermite basis on x, y, z.
 struct Cell<'t> {
@@ -1429,13 +1544,13 @@ impl Cell<'_> {
             let node = self.corner(corner);
             for m in 0..8 {
                 let w = bx[2 * a + (m & 1)] * (by[2 * b + ((m >> 1) & 1)] * bz[2 * c + (m >> 2)]);
-                for q in 0..3 {
+                for (q, o) in out.iter_mut().enumerate() {
                     let v = if m == 0 {
                         node.f[q]
                     } else {
                         half::f16::from_bits(node.d[q][m]).to_f32()
                     };
-                    out[q] += w * v;
+                    *o += w * v;
                 }
             }
             for q in 0..3 {
@@ -1446,15 +1561,15 @@ impl Cell<'_> {
         [0, 1, 2].map(|q| out[q].clamp(lo[q], hi[q]))
     }
 
-    /// [`sum`](Self::sum) on AVX2 + FMA + F16C: the eight m of a node's q
-    /// are one vector, so the lookup is 24 FMAs.
+    /// [`sum`](Self::sum) on AVX2 + FMA + F16C, in lanes [u0, u1, u2, ·]:
+    /// the eight m of a node's q are one vector, so the lookup is 24 FMAs.
     ///
     /// # Safety
     /// The CPU must support AVX2, FMA and F16C.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma,f16c")]
     #[inline]
-    unsafe fn sum_avx2(&self) -> [f32; 3] {
+    unsafe fn sum_lanes_avx2(&self) -> std::arch::x86_64::__m128 {
         use std::arch::x86_64::*;
         // Lane m of corner (a, b, c)'s weight: bx[2a + (m & 1)] ·
         // (by[2b + (m >> 1 & 1)] · bz[2c + (m >> 2)]), each factor a
@@ -1512,11 +1627,20 @@ impl Cell<'_> {
         let s22 = _mm256_hadd_ps(acc[2], acc[2]);
         let s = _mm256_hadd_ps(s01, s22);
         let s = _mm_add_ps(_mm256_castps256_ps128(s), _mm256_extractf128_ps::<1>(s));
-        let s = _mm_min_ps(_mm_max_ps(_mm_add_ps(s, acc_f), lo), hi);
-        let mut u = [0.0f32; 4];
-        // SAFETY: u has room for four f32.
-        unsafe { _mm_storeu_ps(u.as_mut_ptr(), s) };
-        [u[0], u[1], u[2]]
+        _mm_min_ps(_mm_max_ps(_mm_add_ps(s, acc_f), lo), hi)
+    }
+
+    /// [`sum_lanes_avx2`](Self::sum_lanes_avx2) as an array.
+    ///
+    /// # Safety
+    /// The CPU must support AVX2, FMA and F16C.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    #[inline]
+    unsafe fn sum_avx2(&self) -> [f32; 3] {
+        // SAFETY: AVX2, FMA, F16C (caller).
+        let [u0, u1, u2, _] = lanes(unsafe { self.sum_lanes_avx2() });
+        [u0, u1, u2]
     }
 }
 
@@ -1564,7 +1688,9 @@ fn build_nodes(part: &[[f32; 3]], n: usize, zs: &[f32], t: [f64; 3]) -> Vec<Node
                 if m == 0 {
                     0
                 } else {
-                    half::f16::from_f64(values[m][q][idx]).to_bits()
+                    // Clamped to f16's range, so never ∞ (0 · ∞ = NaN in the
+                    // sum); the sRGB table's largest is 0.27.
+                    half::f16::from_f64(values[m][q][idx].clamp(-65504.0, 65504.0)).to_bits()
                 }
             })
         }),
@@ -1855,36 +1981,126 @@ mod tests {
             .collect()
     }
 
-    /// The AVX2 kernels against the scalar references they replace, each
-    /// on the same input: the tricubic sum (R / z at the three sample
-    /// wavelengths) to 1e-6 relative (measured 3.3e-7), the sigmoid to 1e-5
-    /// relative (measured 4.8e-6: the quadratic's terms reach ±1e3 and
-    /// cancel, so FMA vs separate rounding shows).  End to end the spectra agree to 1e-4
-    /// absolute: S⁻¹ of values near 0 or 1 amplifies f32 rounding-order
-    /// differences in the coefficients.
+    /// The tricubic interpolant straight from its definition: cubic
+    /// Hermite weights on the 4 × 4 × 4 nodes around the point (indices
+    /// clamped to the table) times R / z computed in f64 from the nodes'
+    /// coefficients, limited to the cell's corner values.  Returns
+    /// (R / z at the three sample wavelengths, z), None for black.
+    fn tricubic_definition(table: &Table, rgb: [f32; 3]) -> Option<([f64; 3], f64)> {
+        let (l, rgb) = Table::largest(rgb);
+        let z = rgb[l];
+        if z <= 1e-10 {
+            return None;
+        }
+        let n = table.resolution;
+        let t = sample_t();
+        let f = |k: usize, j: usize, i: usize| -> [f64; 3] {
+            let k = k.max(1); // black takes node 1's R / z
+            let [a, b, c] = table.node(l, k, j, i).map(f64::from);
+            t.map(|t| sigmoid((a * t + b) * t + c) / table.scale()[k] as f64)
+        };
+        // 1-D: p = b0 f_k + b1 (f_{k+1} − f_{k−1}) + b2 f_{k+1} + b3 (f_{k+2} − f_k).
+        let weights = |axis: &Axis, v: f32| {
+            let (k, [b0, b1, b2, b3]) = axis.basis(v);
+            let idx = [k.saturating_sub(1), k, k + 1, (k + 2).min(n - 1)];
+            let w = [-b1, b0 - b3, b2 + b1, b3].map(f64::from);
+            (k, idx, w)
+        };
+        let (x, y) = (rgb[(l + 1) % 3] / z, rgb[(l + 2) % 3] / z);
+        let (wx, wy, wz) = (
+            weights(&table.xy_axis, x),
+            weights(&table.xy_axis, y),
+            weights(&table.z_axis, z),
+        );
+        let mut u = [0.0f64; 3];
+        for (&kk, &cz) in wz.1.iter().zip(&wz.2) {
+            for (&jj, &cy) in wy.1.iter().zip(&wy.2) {
+                for (&ii, &cx) in wx.1.iter().zip(&wx.2) {
+                    let v = f(kk, jj, ii);
+                    for q in 0..3 {
+                        u[q] += cz * cy * cx * v[q];
+                    }
+                }
+            }
+        }
+        let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+        for corner in 0..8 {
+            let v = f(
+                wz.0 + (corner >> 2),
+                wy.0 + ((corner >> 1) & 1),
+                wx.0 + (corner & 1),
+            );
+            for q in 0..3 {
+                lo[q] = lo[q].min(v[q]);
+                hi[q] = hi[q].max(v[q]);
+            }
+        }
+        Some(([0, 1, 2].map(|q| u[q].clamp(lo[q], hi[q])), z as f64))
+    }
+
+    /// The table's corner form (f + f16 differences, [`Node`]) against the
+    /// 64-node definition, as reflectance R = z · (R / z): measured 2.9e-6
+    /// absolute worst over these 20 000 colours (f32 values and f16
+    /// differences); bound 1e-5.  (A reflectance error of 1e-5 moves CIELAB
+    /// by ≤ 1e-3.)
+    #[test]
+    fn corner_form_is_the_tricubic_definition() {
+        let table = Table::srgb();
+        let mut worst = 0.0f64;
+        for rgb in random_rgb(20_000) {
+            let Some((want, z)) = tricubic_definition(table, rgb) else {
+                continue;
+            };
+            let Interpolated::Values { u, z: zu } = table.interpolate(rgb, Kernel::Scalar) else {
+                panic!("{rgb:?}: not black");
+            };
+            assert_eq!(zu as f64, z);
+            for q in 0..3 {
+                worst = worst.max(((u[q] as f64 - want[q]) * z).abs());
+            }
+        }
+        println!("corner form vs 64-node tricubic: {worst:e} in R");
+        assert!(worst <= 1e-5, "{worst}");
+    }
+
+    /// Every dispatch level against the scalar references, on the same
+    /// input (levels: scalar, and AVX2 + FMA + F16C where present; an
+    /// AVX-512 machine runs the AVX2 kernels): the corner sum (R / z) to
+    /// 1e-6 relative (measured 6.0e-7: FMA and summation order), the sigmoid
+    /// to 1e-5 relative (measured 7.7e-6: the quadratic's terms reach ±1e3
+    /// and cancel, so FMA vs separate rounding shows), the coefficients
+    /// from the same sum bit for bit (the SSE S⁻¹ and matrix do the scalar
+    /// operations in the same order), and end to end — the single-RGB
+    /// paths `lookup_f32` + `eval_normalised_f32` and `spectrum_f32`, and
+    /// the batch `spectra_f32` — to 1e-4 absolute in R (S⁻¹ of values near
+    /// 0 or 1 amplifies the sum's rounding differences in the coefficients;
+    /// measured 5.6e-5).
     #[test]
     fn simd_kernels_match_the_scalar_reference() {
         if !use_avx2() {
-            return; // Nothing to compare on this CPU.
+            return; // Only the scalar level on this CPU: nothing to compare.
         }
         let table = Table::srgb();
         let t =
             normalised_wavelengths(&(0..37).map(|i| 360.0 + 13.0 * i as f32).collect::<Vec<_>>());
         let rgbs = random_rgb(4000);
-        let mut fast = vec![0.0f32; rgbs.len() * t.len()];
-        table.spectra_f32(&rgbs, &t, &mut fast).unwrap();
+        let mut batch = vec![0.0f32; rgbs.len() * t.len()];
+        table.spectra_f32(&rgbs, &t, &mut batch).unwrap();
         let (mut worst_u, mut worst_s, mut worst_e2e) = (0.0f32, 0.0f32, 0.0f32);
         let rel = |g: f32, w: f32| (g - w).abs() / w.abs().max(f32::MIN_POSITIVE);
-        for (rgb, got) in rgbs.iter().zip(fast.chunks_exact(t.len())) {
-            if let Interpolated::Values { u, z } = table.interpolate(*rgb, Kernel::Scalar) {
-                let Interpolated::Values { u: v, z: zv } = table.interpolate(*rgb, Kernel::Avx2)
-                else {
-                    panic!("same branch");
-                };
-                assert_eq!(z, zv);
+        for (rgb, got) in rgbs.iter().zip(batch.chunks_exact(t.len())) {
+            if let Prepared::Cell(cell) = table.prepare(*rgb) {
+                let (u, z) = (cell.sum(), cell.z);
+                // SAFETY: AVX2 + FMA + F16C checked above.
+                let v = unsafe { cell.sum_avx2() };
                 for q in 0..3 {
                     worst_u = worst_u.max(rel(v[q], u[q]));
                 }
+                // The same sum through both finishes.
+                let scalar = table.finish_f32(Interpolated::Values { u: v, z });
+                // SAFETY: as above.
+                let simd = unsafe { table.finish_lanes_avx2(v, z) };
+                assert_eq!(scalar, simd, "{rgb:?}");
             }
             let c = table.lookup_f32_with(*rgb, Kernel::Scalar);
             let mut want = vec![0.0f32; t.len()];
@@ -1892,18 +2108,24 @@ mod tests {
             eval_normalised_f32_scalar(c, &t, &mut want);
             // SAFETY: AVX2 + FMA checked above.
             unsafe { eval_normalised_avx2(c, &t, &mut simd) };
-            for ((g, s), w) in got.iter().zip(&simd).zip(&want) {
-                worst_s = worst_s.max(rel(*s, *w));
-                worst_e2e = worst_e2e.max((g - w).abs());
+            let mut single = vec![0.0f32; t.len()];
+            table.spectrum_f32(*rgb, &t, &mut single);
+            let mut pair = vec![0.0f32; t.len()];
+            eval_normalised_f32(table.lookup_f32(*rgb), &t, &mut pair);
+            for i in 0..t.len() {
+                worst_s = worst_s.max(rel(simd[i], want[i]));
+                for g in [got[i], single[i], pair[i]] {
+                    worst_e2e = worst_e2e.max((g - want[i]).abs());
+                }
             }
         }
         println!(
-            "SIMD vs scalar: tricubic {worst_u:e}, sigmoid {worst_s:e} relative; spectra {worst_e2e:e} absolute"
+            "SIMD vs scalar: corner sum {worst_u:e}, sigmoid {worst_s:e} relative; spectra {worst_e2e:e} absolute"
         );
-        assert!(worst_u <= 1e-6, "tricubic {worst_u}");
+        assert!(worst_u <= 1e-6, "corner sum {worst_u}");
         assert!(worst_s <= 1e-5, "sigmoid {worst_s}");
         assert!(worst_e2e <= 1e-4, "spectra {worst_e2e}");
-        assert!(table.spectra_f32(&rgbs, &t, &mut fast[1..]).is_err());
+        assert!(table.spectra_f32(&rgbs, &t, &mut batch[1..]).is_err());
     }
 
     /// The f32 fast path gives the f64 lookup's spectrum to f32 precision.

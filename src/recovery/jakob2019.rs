@@ -814,11 +814,12 @@ struct Axis {
     /// For v in [m / AXIS_CELLS, (m + 1) / AXIS_CELLS): the last node k with
     /// nodes[k] ≤ m / AXIS_CELLS.
     cells: Vec<u16>,
-    /// Per interval k: 1 / (v[k+1] − v[k]) and the Hermite tangent factors
+    /// Per interval k, what a lookup in it reads (one load): its ends
+    /// v[k], v[k+1], 1 / (v[k+1] − v[k]) and the Hermite tangent factors
     /// (h / (v[k+1] − v[k−1]), h / (v[k+2] − v[k])), h = v[k+1] − v[k],
     /// indices clamped to the axis (so one-sided at its ends, Catmull-Rom
     /// where it is uniform).
-    intervals: Vec<[f32; 3]>,
+    intervals: Vec<Interval>,
 }
 
 impl Axis {
@@ -835,11 +836,13 @@ impl Axis {
                 let v = |i: usize| nodes[i] as f64;
                 let h = v(k + 1) - v(k);
                 let (km1, kp2) = (k.saturating_sub(1), (k + 2).min(n - 1));
-                [
-                    (1.0 / h) as f32,
-                    (h / (v(k + 1) - v(km1))) as f32,
-                    (h / (v(kp2) - v(k))) as f32,
-                ]
+                Interval {
+                    start: nodes[k],
+                    end: nodes[k + 1],
+                    inv_h: (1.0 / h) as f32,
+                    t0: (h / (v(k + 1) - v(km1))) as f32,
+                    t1: (h / (v(kp2) - v(k))) as f32,
+                }
             })
             .collect();
         Axis {
@@ -857,7 +860,7 @@ impl Axis {
         // (clamp would keep a NaN).
         #[allow(clippy::manual_clamp)]
         let v = v.max(0.0).min(1.0);
-        let n = self.nodes.len();
+        let last = self.intervals.len() - 1;
         // SAFETY: v · AXIS_CELLS ∈ [0, AXIS_CELLS] is finite and fits in
         // u32 (no saturating conversion in the per-texel path).
         let m = unsafe { (v * AXIS_CELLS as f32).to_int_unchecked::<u32>() } as usize;
@@ -865,13 +868,24 @@ impl Axis {
         // Almost always no step (a node inside the cell is rare except
         // where the nodes crowd): a predicted branch keeps the node load
         // off the lookup's dependency chain, which branch-free steps don't.
-        while k < n - 2 && self.nodes[k + 1] <= v {
+        while k < last && self.intervals[k].end <= v {
             k += 1;
         }
-        let [inv_h, t0, t1] = self.intervals[k];
-        let d = ((v - self.nodes[k]) * inv_h).clamp(0.0, 1.0);
-        (k, hermite_basis(d, t0, t1))
+        let i = &self.intervals[k];
+        let d = ((v - i.start) * i.inv_h).clamp(0.0, 1.0);
+        (k, hermite_basis(d, i.t0, i.t1))
     }
+}
+
+/// One interval of an [`Axis`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C, align(32))]
+struct Interval {
+    start: f32,
+    end: f32,
+    inv_h: f32,
+    t0: f32,
+    t1: f32,
 }
 
 /// Wavelengths (nm) at which the lookup interpolates the reflectance.
@@ -1498,7 +1512,11 @@ enum Interpolated {
 #[cfg(target_arch = "x86_64")]
 #[inline]
 fn use_avx2() -> bool {
-    crate::simd::level() >= crate::simd::Level::Avx2 && std::arch::is_x86_feature_detected!("f16c")
+    static AVX2: OnceLock<bool> = OnceLock::new();
+    *AVX2.get_or_init(|| {
+        crate::simd::level() >= crate::simd::Level::Avx2
+            && std::arch::is_x86_feature_detected!("f16c")
+    })
 }
 
 /// The four lanes of `v`.
@@ -1527,7 +1545,11 @@ impl Cell<'_> {
     #[inline(always)]
     fn corner(&self, corner: usize) -> &Node {
         let n = self.n;
-        &self.nodes[self.base + (corner & 1) + ((corner >> 1) & 1) * n + (corner >> 2) * n * n]
+        let i = self.base + (corner & 1) + ((corner >> 1) & 1) * n + (corner >> 2) * n * n;
+        debug_assert!(i < self.nodes.len());
+        // SAFETY: Table::prepare asserts base + n² + n + 1 < nodes.len(),
+        // the farthest corner (no bounds check per corner in the kernel).
+        unsafe { self.nodes.get_unchecked(i) }
     }
 
     /// The scalar reference: R / z at the three sample wavelengths,

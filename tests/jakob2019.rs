@@ -170,7 +170,7 @@ fn round_trip_over_the_srgb_cube_via_the_table() {
         points.len()
     );
     // On the grid, tricubic interpolation at resolution 64 meets issue 4's
-    // target (measured: max 4.3e-3, mean 8.4e-5; see the module docs).
+    // target (measured: max 4.3e-3, mean 9.3e-5; see the module docs).
     assert!(max <= 0.01, "max {max}");
     assert!(over == 0, "{over} above 0.01");
     assert!(mean < 2e-4, "mean {mean}");
@@ -184,8 +184,8 @@ fn round_trip_over_the_srgb_cube_via_the_table() {
 /// Off the grid: random colours inside the cube, half of them pushed towards
 /// black and towards saturation (each channel to a random power 1…5), where
 /// the table is weakest.  Measured over 200 000 such colours: max 0.016,
-/// 0.02 % above issue 4's 0.01 (all with a channel under 1 % of the
-/// largest) — the target is *not* met everywhere; this guards the measured
+/// 19 (0.01 %) above issue 4's 0.01 (all with a channel under 1 % of the
+/// largest; `cargo run --release --example jakob_accuracy`) — the target is *not* met everywhere; this guards the measured
 /// level (before the non-uniform x, y nodes and the R / z interpolation the
 /// worst was 3.1).
 #[test]

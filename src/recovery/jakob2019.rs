@@ -12,7 +12,8 @@
 //! ([`Fitter::fit`]); for speed they are precomputed on a 3-D table over RGB
 //! ([`Table`], built by [`build_table`]), which a lookup interpolates
 //! tricubically ([`Table::lookup`], which interpolates the nodes' reflectance
-//! at three wavelengths rather than their coefficients; see there).  As in the paper (and pbrt-v4's
+//! at three wavelengths rather than their coefficients, from the cell's 8
+//! corners' values and finite differences; see there).  As in the paper (and pbrt-v4's
 //! `rgb2spec_opt`), the table is split by the largest channel: for each of
 //! R, G, B a cube indexed by (the largest value z, the next channel / z, the
 //! one after / z), z sampled on `smoothstep(smoothstep(k / (n − 1)))` so the
@@ -1147,16 +1148,23 @@ impl Table {
     /// is linear in R, so R interpolates far better than the coefficients,
     /// which run off as 1/√R in the sigmoid's tails.  The interpolation is
     /// cubic Hermite on each axis over the 4 × 4 × 4 nodes around the point
-    /// (Catmull-Rom on the uniform x, y axes; finite-difference tangents on
-    /// the non-uniform z nodes; one-sided at the table's edges), each value
-    /// limited to its cell's eight corner values so it can't overshoot.
+    /// (finite-difference tangents on the non-uniform nodes, one-sided at
+    /// the table's edges), each value limited to its cell's eight corner
+    /// values so it can't overshoot.  It is evaluated in its corner form:
+    /// per axis p(d) = h₀₀ f_k + h₁₀ t0 Δ_k + h₀₁ f_{k+1} + h₁₁ t1 Δ_{k+1}
+    /// with Δ_i = f_{i+1} − f_{i−1} ([`hermite_basis`]), so the tensor
+    /// product is a sum over the cell's 8 corners of f and its 7 mixed
+    /// differences, which each [`Node`] stores (the differences as f16):
+    /// 8 cache lines a lookup instead of ~28, 24 FMAs of 8 lanes.
     ///
     /// Along z the interpolated quantity is R / z, which tends to a fixed
     /// shape towards black; the x, y nodes are denser near 0 and 1
     /// ([`xy_scale`]).  Over the 17³ sRGB grid the round-trip ΔE2000 is max
-    /// 4.3e-3 / mean 8.4e-5; over 200 000 random in-cube colours skewed
-    /// towards dark and saturated ones, max 0.016, 41 (0.02 %) above 0.01 —
-    /// all with a channel below 1 % of the largest.  (Trilinear on
+    /// 4.3e-3 / mean 9.3e-5 (8.4e-5 with f32 differences: f16's rounding
+    /// shows in the mean only); over 200 000 random in-cube colours skewed
+    /// towards dark and saturated ones, max 0.016, 19 (0.01 %) above 0.01 —
+    /// all with a channel below 1 % of the largest (`cargo run --release
+    /// --example jakob_accuracy`).  (Trilinear on
     /// coefficients, pbrt's way, with uniform x, y: 0.10 on the grid, 3.1
     /// at random.)  [`Jakob2019::recover`] reports the error and
     /// [`Jakob2019::recover_bounded`] refines by a direct fit.
@@ -1183,8 +1191,10 @@ impl Table {
     }
 
     /// The per-texel fast path: [`lookup_normalised`](Self::lookup_normalised)
-    /// in f32 (the table's precision), for [`eval_normalised_f32`]; many at
-    /// once: [`spectra_f32`](Self::spectra_f32).
+    /// in f32 (the table's precision), for [`eval_normalised_f32`]; both in
+    /// one call: [`spectrum_f32`](Self::spectrum_f32); many at once:
+    /// [`spectra_f32`](Self::spectra_f32) (the fastest: it prefetches the
+    /// table a few lookups ahead).
     #[inline]
     pub fn lookup_f32(&self, rgb: [f32; 3]) -> [f32; 3] {
         #[cfg(target_arch = "x86_64")]
@@ -1312,7 +1322,10 @@ impl Table {
     /// ([`normalised_wavelengths`]): spectrum i is
     /// `out[i · t.len() .. (i + 1) · t.len()]`.  One CPU dispatch for the
     /// batch; the kernels are those of [`lookup_f32`](Self::lookup_f32) and
-    /// [`eval_normalised_f32`].
+    /// [`eval_normalised_f32`], and the table lines of lookup i + 4 are
+    /// prefetched before lookup i reads its own: for random colours (the
+    /// table, 50 MB, does not stay in cache) this hides most of the memory
+    /// latency a single [`spectrum_f32`](Self::spectrum_f32) waits for.
     pub fn spectra_f32(&self, rgbs: &[[f32; 3]], t: &[f32], out: &mut [f32]) -> Result<()> {
         if out.len() != rgbs.len() * t.len() {
             return Err(Error::BatchLength {

@@ -1358,22 +1358,26 @@ impl Table {
         // lines prefetched before lookup i reads the table, so the table's
         // latency (L3 for random colours) overlaps the work in between.
         const AHEAD: usize = 4;
-        let prepare = |i: usize| {
-            let p = rgbs.get(i).map(|rgb| self.prepare(*rgb));
-            if let Some(p) = &p {
-                p.prefetch();
-            }
-            p
-        };
-        let mut ahead: [Option<Prepared>; AHEAD] = std::array::from_fn(prepare);
+        let mut ahead = [Prepared::Black(0); AHEAD];
+        for (slot, rgb) in ahead.iter_mut().zip(rgbs) {
+            *slot = self.prepare_prefetched(*rgb);
+        }
         for (i, o) in out.chunks_exact_mut(t.len()).enumerate() {
-            let Some(current) = ahead[i % AHEAD].take() else {
-                break;
-            };
-            ahead[i % AHEAD] = prepare(i + AHEAD);
+            let current = ahead[i % AHEAD];
+            if let Some(rgb) = rgbs.get(i + AHEAD) {
+                ahead[i % AHEAD] = self.prepare_prefetched(*rgb);
+            }
             // SAFETY: AVX2, FMA, F16C (caller).
             unsafe { self.texel_avx2(current, t, o) };
         }
+    }
+
+    /// [`prepare`](Self::prepare), then ask for the cell's cache lines.
+    #[inline(always)]
+    fn prepare_prefetched(&self, rgb: [f32; 3]) -> Prepared<'_> {
+        let p = self.prepare(rgb);
+        p.prefetch();
+        p
     }
 
     #[inline(always)]
@@ -1464,6 +1468,7 @@ impl Table {
 }
 
 /// A lookup up to the table read ([`Table::prepare`]).
+#[derive(Clone, Copy)]
 enum Prepared<'t> {
     Black(usize),
     Cell(Cell<'t>),
@@ -1544,6 +1549,7 @@ fn lanes(v: std::arch::x86_64::__m128) -> [f32; 4] {
 
 /// One tricubic lookup's cell: the eight corner nodes from `base` (corner
 /// a + 2b + 4c at base + a + b n + c n²) and the Hermite basis on x, y, z.
+#[derive(Clone, Copy)]
 struct Cell<'t> {
     nodes: &'t [Node],
     base: usize,

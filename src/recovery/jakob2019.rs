@@ -225,8 +225,9 @@ pub fn normalised_wavelengths(nm: &[f32]) -> Vec<f32> {
 /// R = S(a t² + b t + c) at each normalised wavelength `t` into `out` (the
 /// shorter length wins): the per-texel evaluation, with
 /// [`Table::lookup_f32`].  AVX2 + FMA when present (8 wavelengths a step,
-/// 1/√ and 1/x by estimate + one Newton step, ~3e-7 relative), else the scalar
-/// reference [`eval_normalised_f32_scalar`]; `PRISM_SIMD=scalar` forces it.
+/// the scalar reference's formula with IEEE square root and division),
+/// else the scalar reference [`eval_normalised_f32_scalar`];
+/// `PRISM_SIMD=scalar` forces it.
 #[inline]
 pub fn eval_normalised_f32(c: [f32; 3], t: &[f32], out: &mut [f32]) {
     #[cfg(target_arch = "x86_64")]
@@ -252,6 +253,12 @@ pub fn eval_normalised_f32_scalar(c: [f32; 3], t: &[f32], out: &mut [f32]) {
     }
 }
 
+/// [`eval_normalised_f32_scalar`] on AVX2 + FMA, 8 wavelengths a step.
+/// √ and ÷ are the exact instructions, not estimates refined by Newton
+/// steps: fewer instructions and registers (no constants spilled), and at
+/// one division per 8 wavelengths the divider keeps up — measured 15–20 ns
+/// per RGB faster at 32 wavelengths on this machine.
+///
 /// # Safety
 /// The CPU must support AVX2 and FMA.
 #[cfg(target_arch = "x86_64")]
@@ -265,12 +272,10 @@ unsafe fn eval_normalised_avx2(c: [f32; 3], t: &[f32], out: &mut [f32]) {
         _mm256_set1_ps(c[1]),
         _mm256_set1_ps(c[2]),
     );
-    let (lo, hi) = (_mm256_set1_ps(-1.0e10), _mm256_set1_ps(1.0e10));
-    let (half, one, two, three_halves) = (
+    let (big, half, one) = (
+        _mm256_set1_ps(1.0e10),
         _mm256_set1_ps(0.5),
         _mm256_set1_ps(1.0),
-        _mm256_set1_ps(2.0),
-        _mm256_set1_ps(1.5),
     );
     let sign = _mm256_set1_ps(-0.0);
     let mut i = 0;
@@ -278,19 +283,14 @@ unsafe fn eval_normalised_avx2(c: [f32; 3], t: &[f32], out: &mut [f32]) {
         // SAFETY: i + 8 ≤ n ≤ both lengths.
         let tv = unsafe { _mm256_loadu_ps(t.as_ptr().add(i)) };
         let x = _mm256_fmadd_ps(_mm256_fmadd_ps(a, tv, b), tv, cc);
-        let x = _mm256_min_ps(_mm256_max_ps(x, lo), hi);
-        let q = _mm256_fmadd_ps(x, x, one);
-        // r ≈ 1/√q: 12-bit estimate, one Newton step r (3/2 − q r² / 2).
-        let r = _mm256_rsqrt_ps(q);
-        let hq = _mm256_mul_ps(half, q);
-        let r = _mm256_mul_ps(r, _mm256_fnmadd_ps(_mm256_mul_ps(hq, r), r, three_halves));
-        // h = ½ / (q + |x| √q), √q = q r; 1/den by estimate + Newton.
-        let den = _mm256_fmadd_ps(_mm256_andnot_ps(sign, x), _mm256_mul_ps(q, r), q);
-        let e = _mm256_rcp_ps(den);
-        let e = _mm256_mul_ps(e, _mm256_fnmadd_ps(den, e, two));
-        let h = _mm256_mul_ps(half, e);
-        let negative = _mm256_cmp_ps::<_CMP_LT_OQ>(x, _mm256_setzero_ps());
-        let y = _mm256_blendv_ps(_mm256_sub_ps(one, h), h, negative);
+        // |x| clamped (x² stays finite); the sign picks h or 1 − h.
+        let ax = _mm256_min_ps(_mm256_andnot_ps(sign, x), big);
+        let q = _mm256_fmadd_ps(ax, ax, one);
+        // h = ½ / (q + |x| √q), by the exact square root and division.
+        let h = _mm256_div_ps(half, _mm256_fmadd_ps(ax, _mm256_sqrt_ps(q), q));
+        // blendv selects by the sign bit: h where x < 0 (or −0, where
+        // h = 1 − h = ½).
+        let y = _mm256_blendv_ps(_mm256_sub_ps(one, h), h, x);
         // SAFETY: as the load.
         unsafe { _mm256_storeu_ps(out.as_mut_ptr().add(i), y) };
         i += 8;

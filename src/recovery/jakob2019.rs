@@ -857,10 +857,8 @@ impl Axis {
     /// basis there ([`hermite_basis`]).
     #[inline(always)]
     fn basis(&self, v: f32) -> (usize, [f32; 4]) {
-        // NaN → 0 and [0, 1], so the cell index is in 0..=AXIS_CELLS
-        // (clamp would keep a NaN).
-        #[allow(clippy::manual_clamp)]
-        let v = v.max(0.0).min(1.0);
+        // [0, 1] (NaN → 0), so the cell index is in 0..=AXIS_CELLS.
+        let v = unit(v);
         let last = self.intervals.len() - 1;
         // SAFETY: v · AXIS_CELLS ∈ [0, AXIS_CELLS] is finite and fits in
         // u32 (no saturating conversion in the per-texel path).
@@ -876,6 +874,15 @@ impl Axis {
         let d = ((v - i.start) * i.inv_h).clamp(0.0, 1.0);
         (k, hermite_basis(d, i.t0, i.t1))
     }
+}
+
+/// `v` limited to [0, 1], NaN → 0.  As selects these are one max and one
+/// min instruction; `f32::max` / `min` add NaN fix-ups and `clamp` keeps
+/// the NaN.
+#[inline(always)]
+fn unit(v: f32) -> f32 {
+    let v = if v > 0.0 { v } else { 0.0 };
+    if v < 1.0 { v } else { 1.0 }
 }
 
 /// One interval of an [`Axis`].
@@ -1409,9 +1416,7 @@ impl Table {
     /// both prepares.
     #[inline(always)]
     fn largest(rgb: [f32; 3]) -> (usize, [f32; 3]) {
-        // max, min: NaN → 0 (clamp would keep it).
-        #[allow(clippy::manual_clamp)]
-        let rgb = rgb.map(|v| v.max(0.0).min(1.0));
+        let rgb = rgb.map(unit);
         let [r, g, b] = rgb;
         // pbrt's choice (r > g ? (r > b ? R : B) : (g > b ? G : B)) without
         // branches, which mispredict on random colours.

@@ -1694,53 +1694,62 @@ impl Cell<'_> {
 /// (index `(k · n + j) · n + i`), in f64 and rounded once to f32.
 fn build_nodes(part: &[[f32; 3]], n: usize, zs: &[f32], t: [f64; 3]) -> Vec<Node> {
     let n2 = n * n;
-    // values[m][q]: m = 0 is R / z, not R: towards black R / z tends to a
-    // constant shape (the sigmoid's tail, S(q) ≈ 1 / 4q², so c ∝ 1/√z keeps
-    // it), which interpolates along z almost exactly.  Node 0 (black) takes
-    // node 1's: the limit.
-    let f0: [Vec<f64>; 3] = std::array::from_fn(|q| {
-        (0..part.len())
-            .map(|idx| {
-                let k = (idx / n2).max(1);
-                let [a, b, c] = part[k * n2 + idx % n2].map(f64::from);
-                sigmoid((a * t[q] + b) * t[q] + c) / zs[k] as f64
-            })
-            .collect()
-    });
-    let mut values = vec![f0];
-    for m in 1..8usize {
-        // Difference m is the one without its lowest axis, differenced
-        // along that axis (stride 1, n, n² for x, y, z).
-        let stride = n.pow(m.trailing_zeros());
-        let from = &values[m & (m - 1)];
-        let next: [Vec<f64>; 3] = std::array::from_fn(|q| {
-            (0..part.len())
-                .map(|idx| {
-                    let i = (idx / stride) % n;
-                    let lo = if i > 0 { idx - stride } else { idx };
-                    let hi = if i + 1 < n { idx + stride } else { idx };
-                    from[q][hi] - from[q][lo]
-                })
-                .collect()
-        });
-        values.push(next);
-    }
+    // f = R / z, not R: towards black R / z tends to a constant shape (the
+    // sigmoid's tail, S(q) ≈ 1 / 4q², so c ∝ 1/√z keeps it), which
+    // interpolates along z almost exactly.  Node 0 (black) takes node 1's:
+    // the limit.
+    let f: Vec<[f64; 3]> = (0..part.len())
+        .into_par_iter()
+        .map(|idx| {
+            let k = (idx / n2).max(1);
+            let [a, b, c] = part[k * n2 + idx % n2].map(f64::from);
+            t.map(|t| sigmoid((a * t + b) * t + c) / zs[k] as f64)
+        })
+        .collect();
     let mut nodes = Vec::with_capacity(part.len());
     huge_pages(&mut nodes);
-    nodes.extend((0..part.len()).map(|idx| Node {
-        f: std::array::from_fn(|q| if q < 3 { values[0][q][idx] as f32 } else { 0.0 }),
-        d: std::array::from_fn(|q| {
-            std::array::from_fn(|m| {
-                if m == 0 {
-                    0
-                } else {
-                    // Clamped to f16's range, so never ∞ (0 · ∞ = NaN in the
-                    // sum); the sRGB table's largest is 0.27.
-                    half::f16::from_f64(values[m][q][idx].clamp(-65504.0, 65504.0)).to_bits()
+    (0..part.len())
+        .into_par_iter()
+        .map(|idx| {
+            let at = [idx % n, (idx / n) % n, idx / n2];
+            let mut d = [[0u16; 8]; 3];
+            for m in 1..8 {
+                // Δx^dx Δy^dy Δz^dz f: along each differenced axis the
+                // neighbours (i + 1, +) and (i − 1, −), clamped; else i.
+                let taps = |axis: usize| -> ([usize; 2], [f64; 2], usize) {
+                    let i = at[axis];
+                    if m >> axis & 1 == 1 {
+                        ([(i + 1).min(n - 1), i.saturating_sub(1)], [1.0, -1.0], 2)
+                    } else {
+                        ([i, i], [1.0, 0.0], 1)
+                    }
+                };
+                let ((xi, xs, xn), (yi, ys, yn), (zi, zs, zn)) = (taps(0), taps(1), taps(2));
+                let mut sum = [0.0f64; 3];
+                for c in 0..zn {
+                    for b in 0..yn {
+                        for a in 0..xn {
+                            let w = xs[a] * ys[b] * zs[c];
+                            let v = f[(zi[c] * n + yi[b]) * n + xi[a]];
+                            for q in 0..3 {
+                                sum[q] += w * v[q];
+                            }
+                        }
+                    }
                 }
-            })
-        }),
-    }));
+                for q in 0..3 {
+                    // Clamped to f16's range, so never ∞ (0 · ∞ = NaN in
+                    // the sum); the sRGB table's largest is 0.27.
+                    d[q][m] = half::f16::from_f64(sum[q].clamp(-65504.0, 65504.0)).to_bits();
+                }
+            }
+            let [f0, f1, f2] = f[idx].map(|v| v as f32);
+            Node {
+                f: [f0, f1, f2, 0.0],
+                d,
+            }
+        })
+        .collect_into_vec(&mut nodes);
     nodes
 }
 

@@ -1712,10 +1712,10 @@ fn build_nodes(part: &[[f32; 3]], n: usize, zs: &[f32], t: [f64; 3]) -> Vec<Node
         .into_par_iter()
         .map(|idx| {
             let at = [idx % n, (idx / n) % n, idx / n2];
-            let mut d = [[0u16; 8]; 3];
-            for m in 1..8 {
-                // Δx^dx Δy^dy Δz^dz f: along each differenced axis the
-                // neighbours (i + 1, +) and (i − 1, −), clamped; else i.
+            // Δx^dx Δy^dy Δz^dz f, m = dx + 2 dy + 4 dz: along each
+            // differenced axis the neighbours (i + 1, +) and (i − 1, −),
+            // clamped; along the others i itself.
+            let difference = |m: usize| -> [f64; 3] {
                 let taps = |axis: usize| -> ([usize; 2], [f64; 2], usize) {
                     let i = at[axis];
                     if m >> axis & 1 == 1 {
@@ -1731,18 +1731,23 @@ fn build_nodes(part: &[[f32; 3]], n: usize, zs: &[f32], t: [f64; 3]) -> Vec<Node
                         for a in 0..xn {
                             let w = xs[a] * ys[b] * zs[c];
                             let v = f[(zi[c] * n + yi[b]) * n + xi[a]];
-                            for q in 0..3 {
-                                sum[q] += w * v[q];
+                            for (s, v) in sum.iter_mut().zip(v) {
+                                *s += w * v;
                             }
                         }
                     }
                 }
-                for q in 0..3 {
-                    // Clamped to f16's range, so never ∞ (0 · ∞ = NaN in
-                    // the sum); the sRGB table's largest is 0.27.
-                    d[q][m] = half::f16::from_f64(sum[q].clamp(-65504.0, 65504.0)).to_bits();
-                }
-            }
+                sum
+            };
+            let diffs: [[f64; 3]; 8] = std::array::from_fn(difference);
+            // Clamped to f16's range, so never ∞ (0 · ∞ = NaN in the sum);
+            // the sRGB table's largest is 0.27.  Slot 0 (f itself) is 0.
+            let d = std::array::from_fn(|q| {
+                std::array::from_fn(|m| match m {
+                    0 => 0,
+                    _ => half::f16::from_f64(diffs[m][q].clamp(-65504.0, 65504.0)).to_bits(),
+                })
+            });
             let [f0, f1, f2] = f[idx].map(|v| v as f32);
             Node {
                 f: [f0, f1, f2, 0.0],

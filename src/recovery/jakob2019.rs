@@ -12,7 +12,8 @@
 //! ([`Fitter::fit`]); for speed they are precomputed on a 3-D table over RGB
 //! ([`Table`], built by [`build_table`]), which a lookup interpolates
 //! tricubically ([`Table::lookup`], which interpolates the nodes' reflectance
-//! at three wavelengths rather than their coefficients; see there).  As in the paper (and pbrt-v4's
+//! at three wavelengths rather than their coefficients, from the cell's 8
+//! corners' values and finite differences; see there).  As in the paper (and pbrt-v4's
 //! `rgb2spec_opt`), the table is split by the largest channel: for each of
 //! R, G, B a cube indexed by (the largest value z, the next channel / z, the
 //! one after / z), z sampled on `smoothstep(smoothstep(k / (n − 1)))` so the
@@ -224,8 +225,9 @@ pub fn normalised_wavelengths(nm: &[f32]) -> Vec<f32> {
 /// R = S(a t² + b t + c) at each normalised wavelength `t` into `out` (the
 /// shorter length wins): the per-texel evaluation, with
 /// [`Table::lookup_f32`].  AVX2 + FMA when present (8 wavelengths a step,
-/// 1/√ and 1/x by estimate + one Newton step, ~3e-7 relative), else the scalar
-/// reference [`eval_normalised_f32_scalar`]; `PRISM_SIMD=scalar` forces it.
+/// the scalar reference's formula with IEEE square root and division),
+/// else the scalar reference [`eval_normalised_f32_scalar`];
+/// `PRISM_SIMD=scalar` forces it.
 #[inline]
 pub fn eval_normalised_f32(c: [f32; 3], t: &[f32], out: &mut [f32]) {
     #[cfg(target_arch = "x86_64")]
@@ -251,6 +253,12 @@ pub fn eval_normalised_f32_scalar(c: [f32; 3], t: &[f32], out: &mut [f32]) {
     }
 }
 
+/// [`eval_normalised_f32_scalar`] on AVX2 + FMA, 8 wavelengths a step.
+/// √ and ÷ are the exact instructions, not estimates refined by Newton
+/// steps: fewer instructions and registers (no constants spilled), and at
+/// one division per 8 wavelengths the divider keeps up — measured 15–20 ns
+/// per RGB faster at 32 wavelengths on this machine.
+///
 /// # Safety
 /// The CPU must support AVX2 and FMA.
 #[cfg(target_arch = "x86_64")]
@@ -264,12 +272,10 @@ unsafe fn eval_normalised_avx2(c: [f32; 3], t: &[f32], out: &mut [f32]) {
         _mm256_set1_ps(c[1]),
         _mm256_set1_ps(c[2]),
     );
-    let (lo, hi) = (_mm256_set1_ps(-1.0e10), _mm256_set1_ps(1.0e10));
-    let (half, one, two, three_halves) = (
+    let (big, half, one) = (
+        _mm256_set1_ps(1.0e10),
         _mm256_set1_ps(0.5),
         _mm256_set1_ps(1.0),
-        _mm256_set1_ps(2.0),
-        _mm256_set1_ps(1.5),
     );
     let sign = _mm256_set1_ps(-0.0);
     let mut i = 0;
@@ -277,19 +283,14 @@ unsafe fn eval_normalised_avx2(c: [f32; 3], t: &[f32], out: &mut [f32]) {
         // SAFETY: i + 8 ≤ n ≤ both lengths.
         let tv = unsafe { _mm256_loadu_ps(t.as_ptr().add(i)) };
         let x = _mm256_fmadd_ps(_mm256_fmadd_ps(a, tv, b), tv, cc);
-        let x = _mm256_min_ps(_mm256_max_ps(x, lo), hi);
-        let q = _mm256_fmadd_ps(x, x, one);
-        // r ≈ 1/√q: 12-bit estimate, one Newton step r (3/2 − q r² / 2).
-        let r = _mm256_rsqrt_ps(q);
-        let hq = _mm256_mul_ps(half, q);
-        let r = _mm256_mul_ps(r, _mm256_fnmadd_ps(_mm256_mul_ps(hq, r), r, three_halves));
-        // h = ½ / (q + |x| √q), √q = q r; 1/den by estimate + Newton.
-        let den = _mm256_fmadd_ps(_mm256_andnot_ps(sign, x), _mm256_mul_ps(q, r), q);
-        let e = _mm256_rcp_ps(den);
-        let e = _mm256_mul_ps(e, _mm256_fnmadd_ps(den, e, two));
-        let h = _mm256_mul_ps(half, e);
-        let negative = _mm256_cmp_ps::<_CMP_LT_OQ>(x, _mm256_setzero_ps());
-        let y = _mm256_blendv_ps(_mm256_sub_ps(one, h), h, negative);
+        // |x| clamped (x² stays finite); the sign picks h or 1 − h.
+        let ax = _mm256_min_ps(_mm256_andnot_ps(sign, x), big);
+        let q = _mm256_fmadd_ps(ax, ax, one);
+        // h = ½ / (q + |x| √q), by the exact square root and division.
+        let h = _mm256_div_ps(half, _mm256_fmadd_ps(ax, _mm256_sqrt_ps(q), q));
+        // blendv selects by the sign bit: h where x < 0 (or −0, where
+        // h = 1 − h = ½).
+        let y = _mm256_blendv_ps(_mm256_sub_ps(one, h), h, x);
         // SAFETY: as the load.
         unsafe { _mm256_storeu_ps(out.as_mut_ptr().add(i), y) };
         i += 8;
@@ -771,14 +772,36 @@ pub struct Table {
     resolution: usize,
     /// `coefficients[l][((k · n + j) · n + i)]`, normalised, f32.
     coefficients: [Vec<[f32; 3]>; 3],
-    /// Each node's reflectance at [`SAMPLE_WAVELENGTHS`] over z, padded
-    /// with a 0: what the lookup interpolates (see [`Table::lookup`]).
-    premultiplied: [Vec<[f32; 4]>; 3],
+    /// What the lookup reads ([`Node`]: each node's R / z at
+    /// [`SAMPLE_WAVELENGTHS`] with its finite differences), same index.
+    nodes: [Vec<Node>; 3],
     inverse: [[f64; 3]; 3],
     inverse_f32: [[f32; 3]; 3],
     /// The z axis (largest channel) and the x, y axes (the other two / z).
     z_axis: Axis,
     xy_axis: Axis,
+}
+
+/// One table node as the lookup reads it: f = R / z at the three sample
+/// wavelengths q, and `d[q][m]`, m = dx + 2 dy + 4 dz ∈ 1..8, the central
+/// differences Δx^dx Δy^dy Δz^dz f, Δ f_i = f_{i+1} − f_{i−1} (indices
+/// clamped to the axis, so one-sided at its ends), as f16 bits (`d[q][0]`
+/// is 0).
+///
+/// Why: the tricubic interpolant (cubic Hermite with finite-difference
+/// tangents on each axis, [`Table::lookup`]) is a sum over the cell's eight
+/// corners of f and these seven differences times products of 1-D Hermite
+/// basis functions, so a lookup reads the 8 corner nodes — one cache line
+/// each, in 4 pairs of x neighbours — instead of the 4 × 4 × 4 nodes around
+/// the point (about 28 lines).  The differences enter with weights ≤ 0.15
+/// (first order) down to ≤ 0.003 (third), so f16's 2⁻¹¹ relative rounding
+/// is far below the interpolation error, while f keeps f32 (24 bits).
+/// 64 bytes, aligned to a cache line.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C, align(64))]
+struct Node {
+    f: [f32; 4],
+    d: [[u16; 8]; 3],
 }
 
 /// Cells of an axis's locator: the interval of a value in [0, 1] is found
@@ -792,17 +815,18 @@ struct Axis {
     /// For v in [m / AXIS_CELLS, (m + 1) / AXIS_CELLS): the last node k with
     /// nodes[k] ≤ m / AXIS_CELLS.
     cells: Vec<u16>,
-    /// Per interval k: 1 / (v[k+1] − v[k]) and the Hermite tangent factors
+    /// Per interval k, what a lookup in it reads (one load): its ends
+    /// v[k], v[k+1], 1 / (v[k+1] − v[k]) and the Hermite tangent factors
     /// (h / (v[k+1] − v[k−1]), h / (v[k+2] − v[k])), h = v[k+1] − v[k],
     /// indices clamped to the axis (so one-sided at its ends, Catmull-Rom
     /// where it is uniform).
-    intervals: Vec<[f32; 3]>,
+    intervals: Vec<Interval>,
 }
 
 impl Axis {
     fn new(nodes: Vec<f32>) -> Self {
         let n = nodes.len();
-        let cells = (0..=AXIS_CELLS)
+        let cells: Vec<u16> = (0..=AXIS_CELLS)
             .map(|m| {
                 let v = (m as f64 / AXIS_CELLS as f64) as f32;
                 nodes[1..n - 1].partition_point(|&s| s <= v) as u16
@@ -813,11 +837,13 @@ impl Axis {
                 let v = |i: usize| nodes[i] as f64;
                 let h = v(k + 1) - v(k);
                 let (km1, kp2) = (k.saturating_sub(1), (k + 2).min(n - 1));
-                [
-                    (1.0 / h) as f32,
-                    (h / (v(k + 1) - v(km1))) as f32,
-                    (h / (v(kp2) - v(k))) as f32,
-                ]
+                Interval {
+                    start: nodes[k],
+                    end: nodes[k + 1],
+                    inv_h: (1.0 / h) as f32,
+                    t0: (h / (v(k + 1) - v(km1))) as f32,
+                    t1: (h / (v(kp2) - v(k))) as f32,
+                }
             })
             .collect();
         Axis {
@@ -827,20 +853,47 @@ impl Axis {
         }
     }
 
-    /// Cubic Hermite weights of `v` ∈ [0, 1] on the four nodes around it
-    /// (indices clamped to the axis), with the interval k ∈ [0, n − 2].
+    /// The interval k ∈ [0, n − 2] of `v` ∈ [0, 1] and the cubic Hermite
+    /// basis there ([`hermite_basis`]).
     #[inline(always)]
-    fn weights(&self, v: f32) -> (usize, [f32; 4], [usize; 4]) {
-        let n = self.nodes.len();
-        let mut k = self.cells[(v * AXIS_CELLS as f32) as usize] as usize;
-        while k < n - 2 && self.nodes[k + 1] <= v {
+    fn basis(&self, v: f32) -> (usize, [f32; 4]) {
+        // [0, 1] (NaN → 0), so the cell index is in 0..=AXIS_CELLS.
+        let v = unit(v);
+        let last = self.intervals.len() - 1;
+        // SAFETY: v · AXIS_CELLS ∈ [0, AXIS_CELLS] is finite and fits in
+        // u32 (no saturating conversion in the per-texel path).
+        let m = unsafe { (v * AXIS_CELLS as f32).to_int_unchecked::<u32>() } as usize;
+        let mut k = self.cells[m] as usize;
+        // Almost always no step (a node inside the cell is rare except
+        // where the nodes crowd): a predicted branch keeps the node load
+        // off the lookup's dependency chain, which branch-free steps don't.
+        while k < last && self.intervals[k].end <= v {
             k += 1;
         }
-        let [inv_h, t0, t1] = self.intervals[k];
-        let d = ((v - self.nodes[k]) * inv_h).clamp(0.0, 1.0);
-        let (w, i) = hermite_weights(d, t0, t1, k, n);
-        (k, w, i)
+        let i = &self.intervals[k];
+        let d = ((v - i.start) * i.inv_h).clamp(0.0, 1.0);
+        (k, hermite_basis(d, i.t0, i.t1))
     }
+}
+
+/// `v` limited to [0, 1], NaN → 0.  As selects these are one max and one
+/// min instruction; `f32::max` / `min` add NaN fix-ups and `clamp` keeps
+/// the NaN.
+#[inline(always)]
+fn unit(v: f32) -> f32 {
+    let v = if v > 0.0 { v } else { 0.0 };
+    if v < 1.0 { v } else { 1.0 }
+}
+
+/// One interval of an [`Axis`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C, align(32))]
+struct Interval {
+    start: f32,
+    end: f32,
+    inv_h: f32,
+    t0: f32,
+    t1: f32,
 }
 
 /// Wavelengths (nm) at which the lookup interpolates the reflectance.
@@ -865,22 +918,21 @@ fn vandermonde_inverse(t: [f64; 3]) -> [[f64; 3]; 3] {
     inv
 }
 
-/// Cubic Hermite weights on the four nodes k − 1 … k + 2 (indices clamped
-/// to the table) at local position `d` ∈ [0, 1] of interval k; `t0`, `t1`
-/// scale the finite-difference tangents at nodes k and k + 1 (½ on a
-/// uniform grid: Catmull-Rom; 1 at the table's edges: one-sided).
+/// The cubic Hermite basis at local position `d` ∈ [0, 1] of interval k,
+/// on [f_k, Δ_k, f_{k+1}, Δ_{k+1}] (Δ_i = f_{i+1} − f_{i−1}, indices
+/// clamped): p(d) = h₀₀ f_k + h₁₀ t0 Δ_k + h₀₁ f_{k+1} + h₁₁ t1 Δ_{k+1}.
+/// `t0`, `t1` ([`Axis`]'s intervals) turn a difference into the tangent in
+/// units of the interval (½ on a uniform grid: Catmull-Rom; 1 at the
+/// table's edges: one-sided).
 #[inline(always)]
-fn hermite_weights(d: f32, t0: f32, t1: f32, k: usize, n: usize) -> ([f32; 4], [usize; 4]) {
+fn hermite_basis(d: f32, t0: f32, t1: f32) -> [f32; 4] {
     let d2 = d * d;
     let d3 = d2 * d;
     let h00 = 2.0 * d3 - 3.0 * d2 + 1.0;
     let h10 = d3 - 2.0 * d2 + d;
     let h01 = 3.0 * d2 - 2.0 * d3;
     let h11 = d3 - d2;
-    (
-        [-h10 * t0, h00 - h11 * t1, h01 + h10 * t0, h11 * t1],
-        [k.saturating_sub(1), k, k + 1, (k + 2).min(n - 1)],
-    )
+    [h00, h10 * t0, h01, h11 * t1]
 }
 
 /// S⁻¹(u) = (2u − 1) / (2 √(u (1 − u))), clamped to ±1e7; one body for
@@ -954,34 +1006,20 @@ impl Table {
         }
         let t = sample_t();
         let zs = z_scale(resolution);
-        let n2 = resolution * resolution;
-        let premultiplied = std::array::from_fn(|l| {
-            let part: &Vec<[f32; 3]> = &coefficients[l];
-            (0..part.len())
-                .map(|idx| {
-                    // R / z, not R: towards black R / z tends to a
-                    // constant shape (the sigmoid's tail, S(q) ≈ 1 / 4q², so
-                    // c ∝ 1/√z keeps it), which interpolates along z almost
-                    // exactly.  Node 0 (black) takes node 1's: the limit.
-                    let k = (idx / n2).max(1);
-                    let [a, b, c] = part[k * n2 + idx % n2].map(f64::from);
-                    let z = zs[k] as f64;
-                    let [r0, r1, r2] = t.map(|t| (sigmoid((a * t + b) * t + c) / z) as f32);
-                    // Padded to four: a run of four nodes is 16 floats,
-                    // one AVX-512 vector (two AVX2 ones).
-                    [r0, r1, r2, 0.0]
-                })
-                .collect()
-        });
+        let nodes = std::array::from_fn(|l| build_nodes(&coefficients[l], resolution, &zs, t));
         let inverse = vandermonde_inverse(t);
+        let (z_axis, xy_axis) = (
+            Axis::new(z_scale(resolution)),
+            Axis::new(xy_scale(resolution)),
+        );
         Ok(Table {
             resolution,
             coefficients,
-            premultiplied,
+            nodes,
             inverse,
             inverse_f32: inverse.map(|r| r.map(|v| v as f32)),
-            z_axis: Axis::new(z_scale(resolution)),
-            xy_axis: Axis::new(xy_scale(resolution)),
+            z_axis,
+            xy_axis,
         })
     }
 
@@ -1117,16 +1155,23 @@ impl Table {
     /// is linear in R, so R interpolates far better than the coefficients,
     /// which run off as 1/√R in the sigmoid's tails.  The interpolation is
     /// cubic Hermite on each axis over the 4 × 4 × 4 nodes around the point
-    /// (Catmull-Rom on the uniform x, y axes; finite-difference tangents on
-    /// the non-uniform z nodes; one-sided at the table's edges), each value
-    /// limited to its cell's eight corner values so it can't overshoot.
+    /// (finite-difference tangents on the non-uniform nodes, one-sided at
+    /// the table's edges), each value limited to its cell's eight corner
+    /// values so it can't overshoot.  It is evaluated in its corner form:
+    /// per axis p(d) = h₀₀ f_k + h₁₀ t0 Δ_k + h₀₁ f_{k+1} + h₁₁ t1 Δ_{k+1}
+    /// with Δ_i = f_{i+1} − f_{i−1} ([`hermite_basis`]), so the tensor
+    /// product is a sum over the cell's 8 corners of f and its 7 mixed
+    /// differences, which each [`Node`] stores (the differences as f16):
+    /// 8 cache lines a lookup instead of ~28, 24 FMAs of 8 lanes.
     ///
     /// Along z the interpolated quantity is R / z, which tends to a fixed
     /// shape towards black; the x, y nodes are denser near 0 and 1
     /// ([`xy_scale`]).  Over the 17³ sRGB grid the round-trip ΔE2000 is max
-    /// 4.3e-3 / mean 8.4e-5; over 200 000 random in-cube colours skewed
-    /// towards dark and saturated ones, max 0.016, 41 (0.02 %) above 0.01 —
-    /// all with a channel below 1 % of the largest.  (Trilinear on
+    /// 4.3e-3 / mean 9.3e-5 (8.4e-5 with f32 differences: f16's rounding
+    /// shows in the mean only); over 200 000 random in-cube colours skewed
+    /// towards dark and saturated ones, max 0.016, 19 (0.01 %) above 0.01 —
+    /// all with a channel below 1 % of the largest (`cargo run --release
+    /// --example jakob_accuracy`).  (Trilinear on
     /// coefficients, pbrt's way, with uniform x, y: 0.10 on the grid, 3.1
     /// at random.)  [`Jakob2019::recover`] reports the error and
     /// [`Jakob2019::recover_bounded`] refines by a direct fit.
@@ -1153,11 +1198,130 @@ impl Table {
     }
 
     /// The per-texel fast path: [`lookup_normalised`](Self::lookup_normalised)
-    /// in f32 (the table's precision), for [`eval_normalised_f32`]; many at
-    /// once: [`spectra_f32`](Self::spectra_f32).
+    /// in f32 (the table's precision), for [`eval_normalised_f32`]; both in
+    /// one call: [`spectrum_f32`](Self::spectrum_f32); many at once:
+    /// [`spectra_f32`](Self::spectra_f32) (the fastest: it prefetches the
+    /// table a few lookups ahead).
     #[inline]
     pub fn lookup_f32(&self, rgb: [f32; 3]) -> [f32; 3] {
-        self.lookup_f32_with(rgb, Kernel::best())
+        #[cfg(target_arch = "x86_64")]
+        if Kernel::best() == Kernel::Avx2 {
+            // SAFETY: AVX2, FMA and F16C are present (checked).
+            return unsafe { self.lookup_f32_avx2(rgb) };
+        }
+        self.lookup_f32_with(rgb, Kernel::Scalar)
+    }
+
+    /// One RGB's reflectance at the normalised wavelengths `t`
+    /// ([`normalised_wavelengths`]) into `out` (the shorter length wins):
+    /// [`lookup_f32`](Self::lookup_f32) then [`eval_normalised_f32`] in one
+    /// CPU dispatch, the per-texel path of a renderer.
+    #[inline]
+    pub fn spectrum_f32(&self, rgb: [f32; 3], t: &[f32], out: &mut [f32]) {
+        #[cfg(target_arch = "x86_64")]
+        if Kernel::best() == Kernel::Avx2 {
+            // SAFETY: AVX2, FMA and F16C are present (checked).
+            return unsafe { self.spectrum_f32_avx2(rgb, t, out) };
+        }
+        eval_normalised_f32_scalar(self.lookup_f32_with(rgb, Kernel::Scalar), t, out)
+    }
+
+    /// # Safety
+    /// The CPU must support AVX2, FMA and F16C.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    unsafe fn spectrum_f32_avx2(&self, rgb: [f32; 3], t: &[f32], out: &mut [f32]) {
+        // SAFETY: AVX2, FMA, F16C (caller).
+        unsafe { self.texel_avx2(self.prepare(rgb), t, out) }
+    }
+
+    /// # Safety
+    /// The CPU must support AVX2, FMA and F16C.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    unsafe fn lookup_f32_avx2(&self, rgb: [f32; 3]) -> [f32; 3] {
+        // SAFETY: AVX2, FMA, F16C (caller).
+        unsafe { self.coefficients_avx2(self.prepare(rgb)) }
+    }
+
+    /// The normalised coefficients of a prepared lookup: the AVX2 sum, then
+    /// [`finish_f32`](Self::finish_f32) in SSE lanes (the same operations
+    /// in the same order, without FMA, so the same result bit for bit).
+    ///
+    /// # Safety
+    /// The CPU must support AVX2, FMA and F16C.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    #[inline]
+    unsafe fn coefficients_avx2(&self, prepared: Prepared<'_>) -> [f32; 3] {
+        let cell = match prepared {
+            Prepared::Black(l) => return self.node(l, 0, 0, 0),
+            Prepared::Cell(cell) => cell,
+        };
+        // SAFETY: AVX2, FMA, F16C (caller).
+        let [a, b, c, _] = lanes(unsafe { self.finish_avx2(cell.sum_lanes_avx2(), cell.z) });
+        [a, b, c]
+    }
+
+    /// [`finish_avx2`](Self::finish_avx2) from an array (for the tests).
+    ///
+    /// # Safety
+    /// The CPU must support AVX2.
+    #[cfg(all(test, target_arch = "x86_64"))]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    unsafe fn finish_lanes_avx2(&self, u: [f32; 3], z: f32) -> [f32; 3] {
+        use std::arch::x86_64::_mm_setr_ps;
+        // SAFETY: AVX2 (caller).
+        let [a, b, c, _] =
+            lanes(unsafe { self.finish_avx2(_mm_setr_ps(u[0], u[1], u[2], 0.5), z) });
+        [a, b, c]
+    }
+
+    /// [`finish_f32`](Self::finish_f32) in SSE lanes: R / z in lanes
+    /// [u0, u1, u2, ·] and z → the normalised coefficients [a, b, c, ·].
+    ///
+    /// # Safety
+    /// The CPU must support AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    #[inline]
+    unsafe fn finish_avx2(
+        &self,
+        u: std::arch::x86_64::__m128,
+        z: f32,
+    ) -> std::arch::x86_64::__m128 {
+        use std::arch::x86_64::*;
+        let u = _mm_mul_ps(u, _mm_set1_ps(z));
+        // S⁻¹(u) = (u − ½) / √(u (1 − u)), ±1e7 where u (1 − u) ≤ 0.
+        let half = _mm_set1_ps(0.5);
+        let q = _mm_mul_ps(u, _mm_sub_ps(_mm_set1_ps(1.0), u));
+        let big = _mm_set1_ps(1.0e7);
+        let x = _mm_div_ps(_mm_sub_ps(u, half), _mm_sqrt_ps(q));
+        let x = _mm_min_ps(_mm_max_ps(x, _mm_set1_ps(-1.0e7)), big);
+        let edge = _mm_blendv_ps(_mm_set1_ps(-1.0e7), big, _mm_cmpge_ps(u, half));
+        let x = _mm_blendv_ps(x, edge, _mm_cmple_ps(q, _mm_setzero_ps()));
+        // Rows of the inverse Vandermonde matrix times x, as columns.
+        let m = &self.inverse_f32;
+        let col = |j: usize| _mm_setr_ps(m[0][j], m[1][j], m[2][j], 0.0);
+        let lane = |j: i32| match j {
+            0 => _mm_shuffle_ps::<0x00>(x, x),
+            1 => _mm_shuffle_ps::<0x55>(x, x),
+            _ => _mm_shuffle_ps::<0xaa>(x, x),
+        };
+        let c = _mm_add_ps(_mm_mul_ps(col(0), lane(0)), _mm_mul_ps(col(1), lane(1)));
+        _mm_add_ps(c, _mm_mul_ps(col(2), lane(2)))
+    }
+
+    /// One texel on AVX2: coefficients, then the sigmoid at `t` into `out`.
+    ///
+    /// # Safety
+    /// The CPU must support AVX2, FMA and F16C.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    #[inline]
+    unsafe fn texel_avx2(&self, prepared: Prepared<'_>, t: &[f32], out: &mut [f32]) {
+        // SAFETY: AVX2, FMA, F16C (caller).
+        unsafe { eval_normalised_avx2(self.coefficients_avx2(prepared), t, out) }
     }
 
     /// Reflectances of many linear RGB (clamped to [0, 1], as
@@ -1165,7 +1329,10 @@ impl Table {
     /// ([`normalised_wavelengths`]): spectrum i is
     /// `out[i · t.len() .. (i + 1) · t.len()]`.  One CPU dispatch for the
     /// batch; the kernels are those of [`lookup_f32`](Self::lookup_f32) and
-    /// [`eval_normalised_f32`].
+    /// [`eval_normalised_f32`], and the table lines of lookup i + 4 are
+    /// prefetched before lookup i reads its own: for random colours (the
+    /// table, 50 MB, does not stay in cache) this hides most of the memory
+    /// latency a single [`spectrum_f32`](Self::spectrum_f32) waits for.
     pub fn spectra_f32(&self, rgbs: &[[f32; 3]], t: &[f32], out: &mut [f32]) -> Result<()> {
         if out.len() != rgbs.len() * t.len() {
             return Err(Error::BatchLength {
@@ -1190,23 +1357,34 @@ impl Table {
     }
 
     /// # Safety
-    /// The CPU must support AVX2 and FMA.
+    /// The CPU must support AVX2, FMA and F16C.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
+    #[target_feature(enable = "avx2,fma,f16c")]
     unsafe fn spectra_avx2(&self, rgbs: &[[f32; 3]], t: &[f32], out: &mut [f32]) {
-        // Software-pipelined: lookup i + 1 is prepared and its table lines
-        // prefetched before lookup i reads the table.
-        let mut next = rgbs.first().map(|rgb| self.prepare(*rgb));
-        for (i, o) in out.chunks_exact_mut(t.len()).enumerate() {
-            let Some(current) = next.take() else { break };
-            next = rgbs.get(i + 1).map(|rgb| self.prepare(*rgb));
-            if let Some(n) = &next {
-                n.prefetch();
-            }
-            let c = self.finish_f32(self.combine(current, Kernel::Avx2));
-            // SAFETY: AVX2 + FMA (caller).
-            unsafe { eval_normalised_avx2(c, t, o) };
+        // Software-pipelined: lookup i + AHEAD is prepared and its table
+        // lines prefetched before lookup i reads the table, so the table's
+        // latency (L3 for random colours) overlaps the work in between.
+        const AHEAD: usize = 4;
+        let mut ahead = [Prepared::Black(0); AHEAD];
+        for (slot, rgb) in ahead.iter_mut().zip(rgbs) {
+            *slot = self.prepare_prefetched(*rgb);
         }
+        for (i, o) in out.chunks_exact_mut(t.len()).enumerate() {
+            let current = ahead[i % AHEAD];
+            if let Some(rgb) = rgbs.get(i + AHEAD) {
+                ahead[i % AHEAD] = self.prepare_prefetched(*rgb);
+            }
+            // SAFETY: AVX2, FMA, F16C (caller).
+            unsafe { self.texel_avx2(current, t, o) };
+        }
+    }
+
+    /// [`prepare`](Self::prepare), then ask for the cell's cache lines.
+    #[inline(always)]
+    fn prepare_prefetched(&self, rgb: [f32; 3]) -> Prepared<'_> {
+        let p = self.prepare(rgb);
+        p.prefetch();
+        p
     }
 
     #[inline(always)]
@@ -1234,26 +1412,44 @@ impl Table {
         self.combine(self.prepare(rgb), kernel)
     }
 
+    /// The largest channel, clamped RGB and z = its value: the start of
+    /// both prepares.
+    #[inline(always)]
+    fn largest(rgb: [f32; 3]) -> (usize, [f32; 3]) {
+        let rgb = rgb.map(unit);
+        let [r, g, b] = rgb;
+        // pbrt's choice (r > g ? (r > b ? R : B) : (g > b ? G : B)) without
+        // branches, which mispredict on random colours.
+        let red = (r > g) & (r > b);
+        let green = (r <= g) & (g > b);
+        (2 - 2 * red as usize - green as usize, rgb)
+    }
+
     /// Everything of a lookup before the table is read: the largest
-    /// channel, the interpolation weights and where the 16 runs are.
+    /// channel, the cell and the Hermite basis on each axis.
     #[inline(always)]
     fn prepare(&self, rgb: [f32; 3]) -> Prepared<'_> {
-        let rgb = rgb.map(|v| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) });
-        let [r, g, b] = rgb;
-        let l = if r > g {
-            if r > b { 0 } else { 2 }
-        } else if g > b {
-            1
-        } else {
-            2
-        };
+        let (l, rgb) = Self::largest(rgb);
         let z = rgb[l];
         if z <= 1e-10 {
             return Prepared::Black(l);
         }
         let (x, y) = (rgb[(l + 1) % 3] / z, rgb[(l + 2) % 3] / z);
-        let (runs, flat) = tricubic_runs(self, l, x, y, z);
-        Prepared::Runs { runs, flat, z }
+        let n = self.resolution;
+        let (i, bx) = self.xy_axis.basis(x);
+        let (j, by) = self.xy_axis.basis(y);
+        let (k, bz) = self.z_axis.basis(z);
+        let nodes = &self.nodes[l];
+        let base = (k * n + j) * n + i;
+        // i, j, k ≤ n − 2, so the far corner base + n² + n + 1 is a node.
+        assert!(base + n * n + n + 1 < nodes.len());
+        Prepared::Cell(Cell {
+            nodes,
+            base,
+            n,
+            basis: [bx, by, bz],
+            z,
+        })
     }
 
     /// The table read and summed by `kernel`.
@@ -1261,46 +1457,44 @@ impl Table {
     fn combine(&self, prepared: Prepared<'_>, kernel: Kernel) -> Interpolated {
         match prepared {
             Prepared::Black(l) => Interpolated::Black(l),
-            Prepared::Runs { runs, flat, z } => {
+            Prepared::Cell(cell) => {
                 let u = match kernel {
                     // SAFETY: Kernel::Avx2 is only chosen where the CPU has
-                    // AVX2 and FMA (Kernel::best); every run is inside
-                    // `flat` (asserted by tricubic_runs).
+                    // AVX2 and FMA (Kernel::best); the corners are inside
+                    // the table (asserted by prepare).
                     #[cfg(target_arch = "x86_64")]
-                    Kernel::Avx2 => unsafe { runs.combine_avx2(flat) },
-                    _ => runs.combine(flat),
+                    Kernel::Avx2 => unsafe { cell.sum_avx2() },
+                    _ => cell.sum(),
                 };
-                Interpolated::Values { u, z }
+                Interpolated::Values { u, z: cell.z }
             }
         }
     }
 }
 
-/// A lookup up to the table read ([`Table::prepare`]).  Kept by value on
-/// the stack for one iteration: boxing the large variant would put an
-/// allocation in the per-texel loop.
-#[allow(clippy::large_enum_variant)]
+/// A lookup up to the table read ([`Table::prepare`]).
+#[derive(Clone, Copy)]
 enum Prepared<'t> {
     Black(usize),
-    Runs { runs: Runs, flat: &'t [f32], z: f32 },
+    Cell(Cell<'t>),
 }
 
 impl Prepared<'_> {
-    /// Ask for the runs' cache lines (the batch path reads them one lookup
-    /// later, so the table's latency overlaps the previous lookup's work).
+    /// Ask for the corners' cache lines (the batch path reads them a few
+    /// lookups later, so the table's latency overlaps other work).
     #[inline(always)]
     fn prefetch(&self) {
         #[cfg(target_arch = "x86_64")]
-        if let Prepared::Runs { runs, flat, .. } = self {
+        if let Prepared::Cell(cell) = self {
             use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
-            for &o in &runs.offsets {
-                // A prefetch never faults; the offsets are inside `flat`.
-                let p = flat[o..o + 16].as_ptr();
-                // SAFETY: prefetching is a hint; `p` and `p + 15` point into
-                // `flat`, and SSE is part of x86_64.
+            for pair in [0, cell.n, cell.n * cell.n, cell.n * cell.n + cell.n] {
+                // Two x neighbours: two cache lines.
+                let p = cell.nodes[cell.base + pair..][..2].as_ptr().cast::<u8>();
+                // SAFETY: prefetching is a hint; p .. p + 127 are inside
+                // the two nodes, and SSE is part of x86_64.
                 unsafe {
                     _mm_prefetch::<_MM_HINT_T0>(p.cast());
-                    _mm_prefetch::<_MM_HINT_T0>(p.add(15).cast());
+                    _mm_prefetch::<_MM_HINT_T0>(p.add(64).cast());
                 }
             }
         }
@@ -1334,133 +1528,252 @@ enum Interpolated {
     Values { u: [f32; 3], z: f32 },
 }
 
-/// The interpolated R / z at [`SAMPLE_WAVELENGTHS`] for largest channel `l`
-/// at (x, y, z): cubic Hermite on each axis over the 4 × 4 × 4 nodes
-/// around the point, each value limited to its cell's eight corner values
-/// (the cubic may overshoot where R changes steeply; the limit keeps it
-/// inside (0, 1) and off the sigmoid's tails).  f32 throughout, as the
-/// table.
-#[inline(always)]
-fn tricubic_runs(table: &Table, l: usize, x: f32, y: f32, z: f32) -> (Runs, &[f32]) {
-    let n = table.resolution;
-    let (xi, wx, ix) = table.xy_axis.weights(x);
-    let (yi, wy, iy) = table.xy_axis.weights(y);
-    let (zi, wz, iz) = table.z_axis.weights(z);
-    // The four x nodes as one contiguous run of 16 values from `start`.
-    let start = xi.saturating_sub(1).min(n - 4);
-    let mut wx_run = [0.0f32; 4];
-    for c in 0..4 {
-        wx_run[ix[c] - start] += wx[c];
-    }
-    let mut runs = Runs {
-        offsets: [0; 16],
-        weights: [0.0; 16],
-        wx: wx_run,
-        corner: 4 * (xi - start),
-    };
-    for a in 0..4 {
-        for b in 0..4 {
-            runs.weights[4 * a + b] = wz[a] * wy[b];
-            runs.offsets[4 * a + b] = 4 * ((iz[a] * n + iy[b]) * n + start);
-        }
-    }
-    debug_assert!(iz[1] == zi && iy[1] == yi);
-    let flat = table.premultiplied[l].as_flattened();
-    // Every run is inside the table (start ≤ n − 4, indices clamped); the
-    // last is the furthest.
-    assert!(runs.offsets[15] + 16 <= flat.len());
-    (runs, flat)
-}
-
-/// AVX2 + FMA present and not turned off by `PRISM_SIMD` (see
+/// AVX2 + FMA (+ F16C, which every AVX2 CPU has, for the table's f16
+/// differences) present and not turned off by `PRISM_SIMD` (see
 /// [`crate::simd::level`]: the override can only lower the level, so tests
 /// can run both paths).
 #[cfg(target_arch = "x86_64")]
+#[inline]
 fn use_avx2() -> bool {
-    crate::simd::level() >= crate::simd::Level::Avx2
+    static AVX2: OnceLock<bool> = OnceLock::new();
+    *AVX2.get_or_init(|| {
+        crate::simd::level() >= crate::simd::Level::Avx2
+            && std::arch::is_x86_feature_detected!("f16c")
+    })
 }
 
-/// The 16 runs of four nodes (× 4 values) of one tricubic lookup.
-struct Runs {
-    /// Start of each (z, y) run in the flat table, z-major.
-    offsets: [usize; 16],
-    /// Its z · y weight.
-    weights: [f32; 16],
-    /// The x weights of the run's four nodes.
-    wx: [f32; 4],
-    /// Offset in a run of the cell's first corner node (x interval).
-    corner: usize,
+/// The four lanes of `v`.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn lanes(v: std::arch::x86_64::__m128) -> [f32; 4] {
+    let mut out = [0.0f32; 4];
+    // SAFETY: out has room for four f32; SSE is part of x86_64.
+    unsafe { std::arch::x86_64::_mm_storeu_ps(out.as_mut_ptr(), v) };
+    out
 }
 
-impl Runs {
-    /// The scalar reference: Σ_runs w · run, then Σ_x wx · node, limited to
-    /// the cell's corners (runs 5, 6, 9, 10: z, y nodes k, k + 1).
-    fn combine(&self, flat: &[f32]) -> [f32; 3] {
-        let mut acc = [0.0f32; 16];
-        for (&o, &w) in self.offsets.iter().zip(&self.weights) {
-            for (s, v) in acc.iter_mut().zip(&flat[o..o + 16]) {
-                *s += w * v;
-            }
-        }
+/// One tricubic lookup's cell: the eight corner nodes from `base` (corner
+/// a + 2b + 4c at base + a + b n + c n²) and the Hermite basis on x, y, z.
+#[derive(Clone, Copy)]
+struct Cell<'t> {
+    nodes: &'t [Node],
+    base: usize,
+    n: usize,
+    /// [`hermite_basis`] on x, y, z: corner bit a, difference bit d → [2a + d].
+    basis: [[f32; 4]; 3],
+    z: f32,
+}
+
+impl Cell<'_> {
+    /// Node of corner a + 2b + 4c.
+    #[inline(always)]
+    fn corner(&self, corner: usize) -> &Node {
+        let n = self.n;
+        let i = self.base + (corner & 1) + ((corner >> 1) & 1) * n + (corner >> 2) * n * n;
+        debug_assert!(i < self.nodes.len());
+        // SAFETY: Table::prepare asserts base + n² + n + 1 < nodes.len(),
+        // the farthest corner (no bounds check per corner in the kernel).
+        unsafe { self.nodes.get_unchecked(i) }
+    }
+
+    /// The scalar reference: R / z at the three sample wavelengths,
+    /// Σ_corners Σ_m bx[2a + dx] · (by[2b + dy] · bz[2c + dz]) · node[q][m],
+    /// each limited to its eight corner values (the cubic may overshoot
+    /// where R changes steeply; the limit keeps it inside (0, 1) and off
+    /// the sigmoid's tails).
+    fn sum(&self) -> [f32; 3] {
+        let [bx, by, bz] = self.basis;
         let mut out = [0.0f32; 3];
-        for c in 0..4 {
-            for q in 0..3 {
-                out[q] += self.wx[c] * acc[4 * c + q];
-            }
-        }
         let (mut lo, mut hi) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
-        for r in [5, 6, 9, 10] {
-            let o = self.offsets[r] + self.corner;
+        for corner in 0..8 {
+            let (a, b, c) = (corner & 1, (corner >> 1) & 1, corner >> 2);
+            let node = self.corner(corner);
+            for m in 0..8 {
+                let w = bx[2 * a + (m & 1)] * (by[2 * b + ((m >> 1) & 1)] * bz[2 * c + (m >> 2)]);
+                for (q, o) in out.iter_mut().enumerate() {
+                    let v = if m == 0 {
+                        node.f[q]
+                    } else {
+                        half::f16::from_bits(node.d[q][m]).to_f32()
+                    };
+                    *o += w * v;
+                }
+            }
             for q in 0..3 {
-                lo[q] = lo[q].min(flat[o + q]).min(flat[o + 4 + q]);
-                hi[q] = hi[q].max(flat[o + q]).max(flat[o + 4 + q]);
+                lo[q] = lo[q].min(node.f[q]);
+                hi[q] = hi[q].max(node.f[q]);
             }
         }
         [0, 1, 2].map(|q| out[q].clamp(lo[q], hi[q]))
     }
 
-    /// [`combine`](Self::combine) on AVX2 + FMA: a run is two 8-wide
-    /// vectors, so the 64-node sum is 32 FMAs.
+    /// [`sum`](Self::sum) on AVX2 + FMA + F16C, in lanes [u0, u1, u2, ·]:
+    /// the eight m of a node's q are one vector, so the lookup is 24 FMAs.
     ///
     /// # Safety
-    /// The CPU must support AVX2 and FMA, and `offsets[r] + 16 ≤ flat.len()`.
+    /// The CPU must support AVX2, FMA and F16C.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
+    #[target_feature(enable = "avx2,fma,f16c")]
     #[inline]
-    unsafe fn combine_avx2(&self, flat: &[f32]) -> [f32; 3] {
+    unsafe fn sum_lanes_avx2(&self) -> std::arch::x86_64::__m128 {
         use std::arch::x86_64::*;
-        let p = flat.as_ptr();
-        // Two accumulator pairs (even and odd runs): half the FMA
-        // dependency chain.
-        let mut acc = [_mm256_setzero_ps(); 4];
-        for r in 0..16 {
-            let w = _mm256_set1_ps(self.weights[r]);
-            // SAFETY: offsets[r] + 16 ≤ flat.len() (caller).
-            let q = unsafe { p.add(self.offsets[r]) };
-            let k = 2 * (r & 1);
-            acc[k] = _mm256_fmadd_ps(w, unsafe { _mm256_loadu_ps(q) }, acc[k]);
-            acc[k + 1] = _mm256_fmadd_ps(w, unsafe { _mm256_loadu_ps(q.add(8)) }, acc[k + 1]);
+        // Lane m of corner (a, b, c)'s weight: bx[2a + (m & 1)] ·
+        // (by[2b + (m >> 1 & 1)] · bz[2c + (m >> 2)]), each factor a
+        // permutation of its axis's four basis values.
+        let axis = |v: [f32; 4]| {
+            // SAFETY: v holds four f32; the upper half is never selected.
+            _mm256_castps128_ps256(unsafe { _mm_loadu_ps(v.as_ptr()) })
+        };
+        let pick = |v: __m256, idx: [i32; 8]| {
+            // SAFETY: idx holds eight i32.
+            _mm256_permutevar8x32_ps(v, unsafe { _mm256_loadu_si256(idx.as_ptr().cast()) })
+        };
+        let [bx, by, bz] = self.basis.map(axis);
+        let x = [
+            pick(bx, [0, 1, 0, 1, 0, 1, 0, 1]),
+            pick(bx, [2, 3, 2, 3, 2, 3, 2, 3]),
+        ];
+        let y = [
+            pick(by, [0, 0, 1, 1, 0, 0, 1, 1]),
+            pick(by, [2, 2, 3, 3, 2, 2, 3, 3]),
+        ];
+        let z = [
+            pick(bz, [0, 0, 0, 0, 1, 1, 1, 1]),
+            pick(bz, [2, 2, 2, 2, 3, 3, 3, 3]),
+        ];
+        let yz = [
+            [y[0], y[1]].map(|y| _mm256_mul_ps(y, z[0])),
+            [y[0], y[1]].map(|y| _mm256_mul_ps(y, z[1])),
+        ];
+        // The differences (lanes 1..8; lane 0 is 0) in `acc`, the values
+        // f (lanes q) times lane 0 of the weight in `acc_f`; two sets
+        // (corners with c = 0, 1) halve the FMA dependency chains.
+        let mut acc = [[_mm256_setzero_ps(); 3]; 2];
+        let mut acc_f = [_mm_setzero_ps(); 2];
+        let (mut lo, mut hi) = (_mm_set1_ps(f32::INFINITY), _mm_set1_ps(f32::NEG_INFINITY));
+        for corner in 0..8 {
+            let (a, b, c) = (corner & 1, (corner >> 1) & 1, corner >> 2);
+            let w = _mm256_mul_ps(x[a], yz[c][b]);
+            let node = self.corner(corner);
+            for (q, acc) in acc[c].iter_mut().enumerate() {
+                // SAFETY: d[q] is eight u16 (16 bytes, aligned to 16).
+                let d = _mm256_cvtph_ps(unsafe { _mm_load_si128(node.d[q].as_ptr().cast()) });
+                *acc = _mm256_fmadd_ps(w, d, *acc);
+            }
+            // SAFETY: f is four f32, aligned to 16.
+            let f = unsafe { _mm_load_ps(node.f.as_ptr()) };
+            acc_f[c] = _mm_fmadd_ps(_mm_broadcastss_ps(_mm256_castps256_ps128(w)), f, acc_f[c]);
+            lo = _mm_min_ps(lo, f);
+            hi = _mm_max_ps(hi, f);
         }
-        let lo = _mm256_add_ps(acc[0], acc[2]);
-        let hi = _mm256_add_ps(acc[1], acc[3]);
-        let wx = |c: usize| _mm_set1_ps(self.wx[c]);
-        let mut out = _mm_mul_ps(wx(0), _mm256_castps256_ps128(lo));
-        out = _mm_fmadd_ps(wx(1), _mm256_extractf128_ps::<1>(lo), out);
-        out = _mm_fmadd_ps(wx(2), _mm256_castps256_ps128(hi), out);
-        out = _mm_fmadd_ps(wx(3), _mm256_extractf128_ps::<1>(hi), out);
-        // Corners: 8 values (two nodes) from each of runs 5, 6, 9, 10.
-        // SAFETY: corner + 8 ≤ 16 (the cell's nodes are in the run).
-        let corner = |r: usize| unsafe { _mm256_loadu_ps(p.add(self.offsets[r] + self.corner)) };
-        let (c5, c6, c9, c10) = (corner(5), corner(6), corner(9), corner(10));
-        let mn = _mm256_min_ps(_mm256_min_ps(c5, c6), _mm256_min_ps(c9, c10));
-        let mx = _mm256_max_ps(_mm256_max_ps(c5, c6), _mm256_max_ps(c9, c10));
-        let mn = _mm_min_ps(_mm256_castps256_ps128(mn), _mm256_extractf128_ps::<1>(mn));
-        let mx = _mm_max_ps(_mm256_castps256_ps128(mx), _mm256_extractf128_ps::<1>(mx));
-        let out = _mm_min_ps(_mm_max_ps(out, mn), mx);
-        let mut v = [0.0f32; 4];
-        // SAFETY: v has room for four f32.
-        unsafe { _mm_storeu_ps(v.as_mut_ptr(), out) };
-        [v[0], v[1], v[2]]
+        let acc = [0, 1, 2].map(|q| _mm256_add_ps(acc[0][q], acc[1][q]));
+        let acc_f = _mm_add_ps(acc_f[0], acc_f[1]);
+        // Horizontal sums of the three: [Σ0, Σ1, Σ2, Σ2].
+        let s01 = _mm256_hadd_ps(acc[0], acc[1]);
+        let s22 = _mm256_hadd_ps(acc[2], acc[2]);
+        let s = _mm256_hadd_ps(s01, s22);
+        let s = _mm_add_ps(_mm256_castps256_ps128(s), _mm256_extractf128_ps::<1>(s));
+        _mm_min_ps(_mm_max_ps(_mm_add_ps(s, acc_f), lo), hi)
+    }
+
+    /// [`sum_lanes_avx2`](Self::sum_lanes_avx2) as an array.
+    ///
+    /// # Safety
+    /// The CPU must support AVX2, FMA and F16C.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    #[inline]
+    unsafe fn sum_avx2(&self) -> [f32; 3] {
+        // SAFETY: AVX2, FMA, F16C (caller).
+        let [u0, u1, u2, _] = lanes(unsafe { self.sum_lanes_avx2() });
+        [u0, u1, u2]
+    }
+}
+
+/// The [`Node`]s of one largest channel from its normalised coefficients
+/// (index `(k · n + j) · n + i`), in f64 and rounded once to f32.
+fn build_nodes(part: &[[f32; 3]], n: usize, zs: &[f32], t: [f64; 3]) -> Vec<Node> {
+    let n2 = n * n;
+    // f = R / z, not R: towards black R / z tends to a constant shape (the
+    // sigmoid's tail, S(q) ≈ 1 / 4q², so c ∝ 1/√z keeps it), which
+    // interpolates along z almost exactly.  Node 0 (black) takes node 1's:
+    // the limit.
+    let f: Vec<[f64; 3]> = (0..part.len())
+        .into_par_iter()
+        .map(|idx| {
+            let k = (idx / n2).max(1);
+            let [a, b, c] = part[k * n2 + idx % n2].map(f64::from);
+            t.map(|t| sigmoid((a * t + b) * t + c) / zs[k] as f64)
+        })
+        .collect();
+    let mut nodes = Vec::with_capacity(part.len());
+    huge_pages(&mut nodes);
+    (0..part.len())
+        .into_par_iter()
+        .map(|idx| {
+            let at = [idx % n, (idx / n) % n, idx / n2];
+            // Δx^dx Δy^dy Δz^dz f, m = dx + 2 dy + 4 dz: along each
+            // differenced axis the neighbours (i + 1, +) and (i − 1, −),
+            // clamped; along the others i itself.
+            let difference = |m: usize| -> [f64; 3] {
+                let taps = |axis: usize| -> ([usize; 2], [f64; 2], usize) {
+                    let i = at[axis];
+                    if m >> axis & 1 == 1 {
+                        ([(i + 1).min(n - 1), i.saturating_sub(1)], [1.0, -1.0], 2)
+                    } else {
+                        ([i, i], [1.0, 0.0], 1)
+                    }
+                };
+                let ((xi, xs, xn), (yi, ys, yn), (zi, zs, zn)) = (taps(0), taps(1), taps(2));
+                let mut sum = [0.0f64; 3];
+                for c in 0..zn {
+                    for b in 0..yn {
+                        for a in 0..xn {
+                            let w = xs[a] * ys[b] * zs[c];
+                            let v = f[(zi[c] * n + yi[b]) * n + xi[a]];
+                            for (s, v) in sum.iter_mut().zip(v) {
+                                *s += w * v;
+                            }
+                        }
+                    }
+                }
+                sum
+            };
+            let diffs: [[f64; 3]; 8] = std::array::from_fn(difference);
+            // Clamped to f16's range, so never ∞ (0 · ∞ = NaN in the sum);
+            // the sRGB table's largest is 0.27.  Slot 0 (f itself) is 0.
+            let d = std::array::from_fn(|q| {
+                std::array::from_fn(|m| match m {
+                    0 => 0,
+                    _ => half::f16::from_f64(diffs[m][q].clamp(-65504.0, 65504.0)).to_bits(),
+                })
+            });
+            let [f0, f1, f2] = f[idx].map(|v| v as f32);
+            Node {
+                f: [f0, f1, f2, 0.0],
+                d,
+            }
+        })
+        .collect_into_vec(&mut nodes);
+    nodes
+}
+
+/// Ask the kernel to back the (not yet touched) capacity of `v` with 2 MiB
+/// pages where it can: a lookup touches 4 far-apart places of a ~17 MB part,
+/// and with 4 KiB pages each is a TLB miss.  A hint: nothing changes if
+/// transparent huge pages are off.
+fn huge_pages<T>(v: &mut Vec<T>) {
+    #[cfg(target_os = "linux")]
+    {
+        const HUGE: usize = 2 << 20;
+        let start = v.as_mut_ptr() as usize;
+        let end = start + v.capacity() * std::mem::size_of::<T>();
+        let (a, b) = (start.div_ceil(HUGE) * HUGE, end / HUGE * HUGE);
+        if a < b {
+            // SAFETY: [a, b) is inside v's allocation; MADV_HUGEPAGE only
+            // changes how it is backed, not its contents.
+            unsafe { libc::madvise(a as *mut libc::c_void, b - a, libc::MADV_HUGEPAGE) };
+        }
     }
 }
 
@@ -1728,36 +2041,126 @@ mod tests {
             .collect()
     }
 
-    /// The AVX2 kernels against the scalar references they replace, each
-    /// on the same input: the tricubic sum (R / z at the three sample
-    /// wavelengths) to 1e-6 relative (measured 3.3e-7), the sigmoid to 1e-5
-    /// relative (measured 4.8e-6: the quadratic's terms reach ±1e3 and
-    /// cancel, so FMA vs separate rounding shows).  End to end the spectra agree to 1e-4
-    /// absolute: S⁻¹ of values near 0 or 1 amplifies f32 rounding-order
-    /// differences in the coefficients.
+    /// The tricubic interpolant straight from its definition: cubic
+    /// Hermite weights on the 4 × 4 × 4 nodes around the point (indices
+    /// clamped to the table) times R / z computed in f64 from the nodes'
+    /// coefficients, limited to the cell's corner values.  Returns
+    /// (R / z at the three sample wavelengths, z), None for black.
+    fn tricubic_definition(table: &Table, rgb: [f32; 3]) -> Option<([f64; 3], f64)> {
+        let (l, rgb) = Table::largest(rgb);
+        let z = rgb[l];
+        if z <= 1e-10 {
+            return None;
+        }
+        let n = table.resolution;
+        let t = sample_t();
+        let f = |k: usize, j: usize, i: usize| -> [f64; 3] {
+            let k = k.max(1); // black takes node 1's R / z
+            let [a, b, c] = table.node(l, k, j, i).map(f64::from);
+            t.map(|t| sigmoid((a * t + b) * t + c) / table.scale()[k] as f64)
+        };
+        // 1-D: p = b0 f_k + b1 (f_{k+1} − f_{k−1}) + b2 f_{k+1} + b3 (f_{k+2} − f_k).
+        let weights = |axis: &Axis, v: f32| {
+            let (k, [b0, b1, b2, b3]) = axis.basis(v);
+            let idx = [k.saturating_sub(1), k, k + 1, (k + 2).min(n - 1)];
+            let w = [-b1, b0 - b3, b2 + b1, b3].map(f64::from);
+            (k, idx, w)
+        };
+        let (x, y) = (rgb[(l + 1) % 3] / z, rgb[(l + 2) % 3] / z);
+        let (wx, wy, wz) = (
+            weights(&table.xy_axis, x),
+            weights(&table.xy_axis, y),
+            weights(&table.z_axis, z),
+        );
+        let mut u = [0.0f64; 3];
+        for (&kk, &cz) in wz.1.iter().zip(&wz.2) {
+            for (&jj, &cy) in wy.1.iter().zip(&wy.2) {
+                for (&ii, &cx) in wx.1.iter().zip(&wx.2) {
+                    let v = f(kk, jj, ii);
+                    for q in 0..3 {
+                        u[q] += cz * cy * cx * v[q];
+                    }
+                }
+            }
+        }
+        let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+        for corner in 0..8 {
+            let v = f(
+                wz.0 + (corner >> 2),
+                wy.0 + ((corner >> 1) & 1),
+                wx.0 + (corner & 1),
+            );
+            for q in 0..3 {
+                lo[q] = lo[q].min(v[q]);
+                hi[q] = hi[q].max(v[q]);
+            }
+        }
+        Some(([0, 1, 2].map(|q| u[q].clamp(lo[q], hi[q])), z as f64))
+    }
+
+    /// The table's corner form (f + f16 differences, [`Node`]) against the
+    /// 64-node definition, as reflectance R = z · (R / z): measured 2.9e-6
+    /// absolute worst over these 20 000 colours (f32 values and f16
+    /// differences); bound 1e-5.  (A reflectance error of 1e-5 moves CIELAB
+    /// by ≤ 1e-3.)
+    #[test]
+    fn corner_form_is_the_tricubic_definition() {
+        let table = Table::srgb();
+        let mut worst = 0.0f64;
+        for rgb in random_rgb(20_000) {
+            let Some((want, z)) = tricubic_definition(table, rgb) else {
+                continue;
+            };
+            let Interpolated::Values { u, z: zu } = table.interpolate(rgb, Kernel::Scalar) else {
+                panic!("{rgb:?}: not black");
+            };
+            assert_eq!(zu as f64, z);
+            for q in 0..3 {
+                worst = worst.max(((u[q] as f64 - want[q]) * z).abs());
+            }
+        }
+        println!("corner form vs 64-node tricubic: {worst:e} in R");
+        assert!(worst <= 1e-5, "{worst}");
+    }
+
+    /// Every dispatch level against the scalar references, on the same
+    /// input (levels: scalar, and AVX2 + FMA + F16C where present; an
+    /// AVX-512 machine runs the AVX2 kernels): the corner sum (R / z) to
+    /// 1e-6 relative (measured 6.0e-7: FMA and summation order), the sigmoid
+    /// to 1e-5 relative (measured 7.7e-6: the quadratic's terms reach ±1e3
+    /// and cancel, so FMA vs separate rounding shows), the coefficients
+    /// from the same sum bit for bit (the SSE S⁻¹ and matrix do the scalar
+    /// operations in the same order), and end to end — the single-RGB
+    /// paths `lookup_f32` + `eval_normalised_f32` and `spectrum_f32`, and
+    /// the batch `spectra_f32` — to 1e-4 absolute in R (S⁻¹ of values near
+    /// 0 or 1 amplifies the sum's rounding differences in the coefficients;
+    /// measured 5.6e-5).
     #[test]
     fn simd_kernels_match_the_scalar_reference() {
         if !use_avx2() {
-            return; // Nothing to compare on this CPU.
+            return; // Only the scalar level on this CPU: nothing to compare.
         }
         let table = Table::srgb();
         let t =
             normalised_wavelengths(&(0..37).map(|i| 360.0 + 13.0 * i as f32).collect::<Vec<_>>());
         let rgbs = random_rgb(4000);
-        let mut fast = vec![0.0f32; rgbs.len() * t.len()];
-        table.spectra_f32(&rgbs, &t, &mut fast).unwrap();
+        let mut batch = vec![0.0f32; rgbs.len() * t.len()];
+        table.spectra_f32(&rgbs, &t, &mut batch).unwrap();
         let (mut worst_u, mut worst_s, mut worst_e2e) = (0.0f32, 0.0f32, 0.0f32);
         let rel = |g: f32, w: f32| (g - w).abs() / w.abs().max(f32::MIN_POSITIVE);
-        for (rgb, got) in rgbs.iter().zip(fast.chunks_exact(t.len())) {
-            if let Interpolated::Values { u, z } = table.interpolate(*rgb, Kernel::Scalar) {
-                let Interpolated::Values { u: v, z: zv } = table.interpolate(*rgb, Kernel::Avx2)
-                else {
-                    panic!("same branch");
-                };
-                assert_eq!(z, zv);
+        for (rgb, got) in rgbs.iter().zip(batch.chunks_exact(t.len())) {
+            if let Prepared::Cell(cell) = table.prepare(*rgb) {
+                let (u, z) = (cell.sum(), cell.z);
+                // SAFETY: AVX2 + FMA + F16C checked above.
+                let v = unsafe { cell.sum_avx2() };
                 for q in 0..3 {
                     worst_u = worst_u.max(rel(v[q], u[q]));
                 }
+                // The same sum through both finishes.
+                let scalar = table.finish_f32(Interpolated::Values { u: v, z });
+                // SAFETY: as above.
+                let simd = unsafe { table.finish_lanes_avx2(v, z) };
+                assert_eq!(scalar, simd, "{rgb:?}");
             }
             let c = table.lookup_f32_with(*rgb, Kernel::Scalar);
             let mut want = vec![0.0f32; t.len()];
@@ -1765,18 +2168,24 @@ mod tests {
             eval_normalised_f32_scalar(c, &t, &mut want);
             // SAFETY: AVX2 + FMA checked above.
             unsafe { eval_normalised_avx2(c, &t, &mut simd) };
-            for ((g, s), w) in got.iter().zip(&simd).zip(&want) {
-                worst_s = worst_s.max(rel(*s, *w));
-                worst_e2e = worst_e2e.max((g - w).abs());
+            let mut single = vec![0.0f32; t.len()];
+            table.spectrum_f32(*rgb, &t, &mut single);
+            let mut pair = vec![0.0f32; t.len()];
+            eval_normalised_f32(table.lookup_f32(*rgb), &t, &mut pair);
+            for i in 0..t.len() {
+                worst_s = worst_s.max(rel(simd[i], want[i]));
+                for g in [got[i], single[i], pair[i]] {
+                    worst_e2e = worst_e2e.max((g - want[i]).abs());
+                }
             }
         }
         println!(
-            "SIMD vs scalar: tricubic {worst_u:e}, sigmoid {worst_s:e} relative; spectra {worst_e2e:e} absolute"
+            "SIMD vs scalar: corner sum {worst_u:e}, sigmoid {worst_s:e} relative; spectra {worst_e2e:e} absolute"
         );
-        assert!(worst_u <= 1e-6, "tricubic {worst_u}");
+        assert!(worst_u <= 1e-6, "corner sum {worst_u}");
         assert!(worst_s <= 1e-5, "sigmoid {worst_s}");
         assert!(worst_e2e <= 1e-4, "spectra {worst_e2e}");
-        assert!(table.spectra_f32(&rgbs, &t, &mut fast[1..]).is_err());
+        assert!(table.spectra_f32(&rgbs, &t, &mut batch[1..]).is_err());
     }
 
     /// The f32 fast path gives the f64 lookup's spectrum to f32 precision.

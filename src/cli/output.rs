@@ -119,8 +119,10 @@ impl Sink {
                 let tmp = writer
                     .into_inner()
                     .map_err(|e| file_error(&path, &e.error().to_string()))?;
+                // The data and size on disk before the rename (fdatasync:
+                // the timestamps fsync would add are not worth the wait).
                 tmp.as_file()
-                    .sync_all()
+                    .sync_data()
                     .map_err(|e| file_error(&path, &e))?;
                 tmp.persist(&path)
                     .map_err(|e| file_error(&path, &e.error))?;

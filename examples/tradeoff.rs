@@ -26,7 +26,8 @@
 //!   ΔE2000 per pixel (linear sRGB → XYZ → CIELAB, white D65, as
 //!   tests/render.rs); `rgb` mode against the reference clipped to [0, 1]
 //!   (what fixed-function GL's clamped framebuffer can hold). Time per
-//!   frame (`render::frame::render`, both cores, median of repeats).
+//!   frame (`render::frame::render`, both cores, median of 5 repeats of at
+//!   least 50 ms each).
 //! * **upsampling**: `recovery::upsample` over the 17³ sRGB grid, round-trip
 //!   ΔE2000 in each method's own pipeline; time per conversion of the
 //!   spectrum alone on 380–780 nm @ 5 nm (as docs/recovery_table.md's
@@ -454,7 +455,7 @@ fn renderer(rows: &mut Vec<Row>, scale: f64, reps: usize) -> Res<()> {
                     )
                 })
                 .collect();
-            let time = median_s(reps, 0.0, || {
+            let time = median_s(reps, 0.05, || {
                 black_box(render(&s, &|_| {}).unwrap());
             });
             let row = Row {
@@ -706,7 +707,7 @@ fn main() -> Res<()> {
     renderer(
         &mut rows,
         if quick { 0.25 } else { 1.0 },
-        if quick { 1 } else { 3 },
+        if quick { 1 } else { 5 },
     )?;
     eprintln!("renderer: done ({:.1} s)", started.elapsed().as_secs_f64());
 

@@ -317,13 +317,13 @@ impl<C: Channels> World<C> {
             let (at, positional) = lighting.light_at(i);
             // The point of the path nearest to c: on the segment
             // centre → light, or the ray centre + t·direction, t ≥ 0.
+            let (span, limit) = if positional {
+                (at - centre, 1.0)
+            } else {
+                (at, f64::INFINITY)
+            };
+            let l2 = span.length_squared();
             let nearest = |c: DVec3| {
-                let (span, limit) = if positional {
-                    (at - centre, 1.0)
-                } else {
-                    (at, f64::INFINITY)
-                };
-                let l2 = span.length_squared();
                 let t = if l2 > 0.0 && l2.is_finite() {
                     ((c - centre).dot(span) / l2).clamp(0.0, limit)
                 } else {

@@ -379,19 +379,20 @@ impl Exact {
         // A hair of slack keeps rounding from culling a grazing hit.
         let r = sigma2.sqrt() * reach * (1.0 + 1e-9);
         let centre = to_eye.transform_point3(DVec3::ZERO);
-        let inverse = m.inverse().transpose(); // rows of M⁻¹ as columns
+        // The normal matrix (M⁻¹)ᵀ: its columns are the rows of M⁻¹.
+        let normal_to_eye = normal_matrix(to_eye);
         let eye = match kind {
             ExactKind::Sphere if is_similarity(&m) => EyeForm::Sphere {
                 centre,
                 radius2: m.x_axis.length_squared(),
                 radius: m.x_axis.length(),
             },
-            ExactKind::Quad if inverse.is_finite() => EyeForm::Quad {
+            ExactKind::Quad if normal_to_eye.is_finite() => EyeForm::Quad {
                 centre,
-                du: inverse.x_axis,
-                dv: inverse.y_axis,
-                dn: inverse.z_axis,
-                normal: (normal_matrix(to_eye) * DVec3::Z).normalize_or_zero(),
+                du: normal_to_eye.x_axis,
+                dv: normal_to_eye.y_axis,
+                dn: normal_to_eye.z_axis,
+                normal: normal_to_eye.z_axis.normalize_or_zero(),
             },
             _ => EyeForm::Object,
         };
@@ -401,7 +402,7 @@ impl Exact {
             linear: m,
             to_object: to_eye.inverse(),
             to_eye: *to_eye,
-            normal_to_eye: normal_matrix(to_eye),
+            normal_to_eye,
             bound_centre: centre,
             bound_radius2: r * r,
             material,

@@ -291,6 +291,18 @@ fn length(v: DVec3) -> f64 {
     }
 }
 
+/// |v| and v / |v| (zero for a zero or non-finite v) from one square root
+/// where that is safe (nearly always), else by the scaled forms.
+fn length_and_direction(v: DVec3) -> (f64, DVec3) {
+    let l2 = v.length_squared();
+    if l2.is_finite() && l2 > 1e-290 {
+        let d = l2.sqrt();
+        (d, v * d.recip())
+    } else {
+        (length(v), normalize_or_zero(v))
+    }
+}
+
 fn normalize_or_zero(v: DVec3) -> DVec3 {
     let l2 = v.length_squared();
     if l2.is_finite() && l2 > 1e-290 {
@@ -405,16 +417,7 @@ fn factors_towards<C>(
     let (l, att) = if !g.positional {
         (g.at, 1.0)
     } else {
-        let to_light = g.at - p;
-        // |to_light| and its direction from one square root where that is
-        // safe (nearly always), else by the scaled forms.
-        let l2 = to_light.length_squared();
-        let (d, l) = if l2.is_finite() && l2 > 1e-290 {
-            let d = l2.sqrt();
-            (d, to_light * d.recip())
-        } else {
-            (length(to_light), normalize_or_zero(to_light))
-        };
+        let (d, l) = length_and_direction(g.at - p);
         let [kc, kl, kq] = light.attenuation;
         // A zero coefficient drops its term (0 · ∞ would be NaN at d = ∞).
         let term = |k: f64, x: f64| if k == 0.0 { 0.0 } else { k * x };
@@ -612,8 +615,8 @@ impl<C: Channels> Lighting<C> {
     pub fn shadow_ray(&self, i: usize, origin: DVec3) -> (DVec3, f64) {
         let g = &self.geometry[i];
         if g.positional {
-            let to = g.at - origin;
-            (normalize_or_zero(to), length(to))
+            let (d, l) = length_and_direction(g.at - origin);
+            (l, d)
         } else {
             (g.at, f64::INFINITY)
         }

@@ -6,8 +6,8 @@
 //! cargo run --release --example build_jakob2019_table -- srgb data/recovery/jakob2019_srgb.bin [resolution]
 //! ```
 //!
-//! writes `data/recovery/jakob2019_srgb_{r,g,b}.bin` (resolution 64 by
-//! default) and prints the build time and the round-trip ΔE2000 at the
+//! writes `data/recovery/jakob2019_srgb_{r,g,b}.bin` and their tangents
+//! `…_{r,g,b}_tangents.bin` (resolution 64 by default) and prints the build time and the round-trip ΔE2000 at the
 //! nodes and on a 17³ grid through the new table.
 //!
 //! `-- --bench` times the embedded sRGB table's lookup + evaluation at 32
@@ -172,17 +172,29 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let build = t.elapsed().as_secs_f64();
     println!("built in {build:.1} s");
     for (l, suffix) in ["r", "g", "b"].iter().enumerate() {
-        let path = part_path(&base, suffix);
-        let bytes = table.part_to_bytes(l);
-        std::fs::write(&path, &bytes)?;
-        println!("wrote {} ({} bytes)", path.display(), bytes.len());
+        for (path, bytes) in [
+            (part_path(&base, suffix), table.part_to_bytes(l)),
+            (
+                part_path(&base, &format!("{suffix}_tangents")),
+                table.tangents_to_bytes(l),
+            ),
+        ] {
+            std::fs::write(&path, &bytes)?;
+            println!("wrote {} ({} bytes)", path.display(), bytes.len());
+        }
     }
     // Check: parse back, node residuals, 17³ grid through the table.
-    let parts: Vec<Vec<u8>> = ["r", "g", "b"]
-        .iter()
-        .map(|s| std::fs::read(part_path(&base, s)))
-        .collect::<Result<_, _>>()?;
-    let back = Table::from_bytes([&parts[0], &parts[1], &parts[2]])?;
+    let read = |suffix: &str| std::fs::read(part_path(&base, suffix));
+    let parts = [read("r")?, read("g")?, read("b")?];
+    let tangents = [
+        read("r_tangents")?,
+        read("g_tangents")?,
+        read("b_tangents")?,
+    ];
+    let back = Table::from_bytes(
+        [&parts[0], &parts[1], &parts[2]],
+        [&tangents[0], &tangents[1], &tangents[2]],
+    )?;
     assert_eq!(back, table);
     let scale = back.scale().to_vec();
     let xy = back.xy_nodes().to_vec();

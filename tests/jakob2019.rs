@@ -9,7 +9,7 @@ use prism::difference::{ParametricFactors, delta_e_cie2000};
 use prism::models::cie_lab::xyz_to_lab;
 use prism::models::rgb::{self, RgbColourspace};
 use prism::recovery::jakob2019::{
-    Coefficients, Fitter, Jakob2019, RESOLUTION, Table, eval, fit, sigmoid,
+    Coefficients, Fitter, Jakob2019, RESOLUTION, SAMPLE_WAVELENGTHS, Table, eval, fit, sigmoid,
 };
 use prism::spectra::{SampledSpectrum, SpectralShape};
 use proptest::prelude::*;
@@ -113,7 +113,11 @@ fn embedded_table_is_the_documented_format() {
         let bytes = t.part_to_bytes(l);
         assert_eq!(bytes.len(), 20 + 8 * 64 + 12 * 64 * 64 * 64);
         assert!(bytes.len() < 5 * 1024 * 1024);
-        assert_eq!(&bytes[0..4], b"PJH2");
+        assert_eq!(&bytes[0..4], b"PJH3");
+        let tangents = t.tangents_to_bytes(l);
+        assert_eq!(tangents.len(), 12 + 18 * 64 * 64 * 64);
+        assert!(tangents.len() < 5 * 1024 * 1024);
+        assert_eq!(&tangents[0..4], b"PJT1");
     }
     // A few nodes re-fitted from scratch agree with the table's colour.
     let f = Fitter::new(srgb()).unwrap();
@@ -132,9 +136,77 @@ fn embedded_table_is_the_documented_format() {
         assert!(f.delta_e(&node, c) < 1e-3, "node {l} {k} {j} {i}");
     }
     // Corrupt input is an error, not a panic.
-    let good = t.part_to_bytes(0);
-    assert!(Table::from_bytes([&good[..100], &good, &good]).is_err());
-    assert!(Table::from_bytes([&good, &good, &good]).is_err()); // channel mismatch
+    let parts = [0, 1, 2].map(|l| t.part_to_bytes(l));
+    let tangents = [0, 1, 2].map(|l| t.tangents_to_bytes(l));
+    let [p0, p1, p2] = [&parts[0][..], &parts[1], &parts[2]];
+    let [t0, t1, t2] = [&tangents[0][..], &tangents[1], &tangents[2]];
+    assert_eq!(&Table::from_bytes([p0, p1, p2], [t0, t1, t2]).unwrap(), t);
+    assert!(Table::from_bytes([&p0[..100], p1, p2], [t0, t1, t2]).is_err());
+    assert!(Table::from_bytes([p0, p0, p2], [t0, t1, t2]).is_err()); // channel mismatch
+    assert!(Table::from_bytes([p0, p1, p2], [t0, t0, t2]).is_err());
+    assert!(Table::from_bytes([p0, p1, p2], [&t0[..12], t1, t2]).is_err());
+    assert!(Table::from_bytes([p0, p1, p2], [p0, t1, t2]).is_err());
+}
+
+/// The stored tangents are the derivatives of the fit: for a few nodes,
+/// d(q √z)/dv (q the quadratic at the table's sample wavelengths) by
+/// central differences of fresh fits at v ± 1e-6 · spacing, against the
+/// table's (f16: 2⁻¹¹ relative, plus the differences' own error).
+/// Measured worst 4.1e-4 of the largest tangent component; bound 2e-3.
+#[test]
+fn stored_tangents_are_the_fits_derivatives() {
+    let t = Table::srgb();
+    let f = Fitter::new(srgb()).unwrap();
+    let n = t.resolution();
+    let tw = SAMPLE_WAVELENGTHS.map(|l| (l - 360.0) / 470.0);
+    let mut worst = 0.0f64;
+    for (l, k, j, i) in [
+        (0, 40, 10, 50),
+        (1, 30, 5, 60),
+        (2, 20, 33, 31),
+        (0, 12, 5, 5),
+        (1, 50, 40, 2),
+    ] {
+        let bytes = t.tangents_to_bytes(l);
+        let idx = (k * n + j) * n + i;
+        let stored = |axis: usize, q: usize| {
+            let o = 12 + 18 * idx + 6 * axis + 2 * q;
+            half::f16::from_le_bytes([bytes[o], bytes[o + 1]]).to_f64()
+        };
+        let node_v = [t.xy_nodes()[i], t.xy_nodes()[j], t.scale()[k]].map(f64::from);
+        let at = [i, j, k];
+        let start = Coefficients::from_normalised(t.node(l, k, j, i).map(f64::from));
+        let g = |v: [f64; 3]| {
+            let (x, y, z) = (v[0], v[1], v[2]);
+            let mut rgb = [0.0; 3];
+            rgb[l] = z;
+            rgb[(l + 1) % 3] = x * z;
+            rgb[(l + 2) % 3] = y * z;
+            let [a, b, c] = f.fit(rgb, Some(start)).coefficients.normalised();
+            tw.map(|t| ((a * t + b) * t + c) * z.sqrt())
+        };
+        for axis in 0..3 {
+            let nodes: Vec<f64> = if axis == 2 { t.scale() } else { t.xy_nodes() }
+                .iter()
+                .map(|&v| v as f64)
+                .collect();
+            let spacing = nodes[(at[axis] + 1).min(n - 1)] - nodes[at[axis] - 1];
+            let h = 1e-6 * spacing;
+            let (mut up, mut down) = (node_v, node_v);
+            up[axis] += h;
+            down[axis] -= h;
+            let (gu, gd) = (g(up), g(down));
+            let want: Vec<f64> = (0..3)
+                .map(|q| (gu[q] - gd[q]) / (2.0 * h) * spacing)
+                .collect();
+            let scale = want.iter().fold(1e-12f64, |m, v| m.max(v.abs()));
+            for (q, want) in want.iter().enumerate() {
+                worst = worst.max((stored(axis, q) - want).abs() / scale);
+            }
+        }
+    }
+    println!("stored tangents vs differences of fits: {worst:e} of the largest");
+    assert!(worst <= 2e-3, "{worst}");
 }
 
 #[test]
@@ -170,10 +242,10 @@ fn round_trip_over_the_srgb_cube_via_the_table() {
         points.len()
     );
     // On the grid, tricubic interpolation at resolution 64 meets issue 4's
-    // target (measured: max 4.3e-3, mean 9.3e-5; see the module docs).
+    // target (measured: max 4.0e-4, mean 5.3e-5; see the module docs).
     assert!(max <= 0.01, "max {max}");
     assert!(over == 0, "{over} above 0.01");
-    assert!(mean < 2e-4, "mean {mean}");
+    assert!(mean < 1e-4, "mean {mean}");
     assert!(max_refined <= 0.01, "refined max {max_refined}");
     // Greys are exact (flat spectra).
     for v in [0.0, 0.01, 0.18, 0.5, 0.9, 1.0] {
@@ -183,11 +255,12 @@ fn round_trip_over_the_srgb_cube_via_the_table() {
 
 /// Off the grid: random colours inside the cube, half of them pushed towards
 /// black and towards saturation (each channel to a random power 1…5), where
-/// the table is weakest.  Measured over 200 000 such colours: max 0.016,
-/// 19 (0.01 %) above issue 4's 0.01 (all with a channel under 1 % of the
-/// largest; `cargo run --release --example jakob_accuracy`) — the target is *not* met everywhere; this guards the measured
-/// level (before the non-uniform x, y nodes and the R / z interpolation the
-/// worst was 3.1).
+/// the table is weakest.  Issue 4's target, ΔE2000 ≤ 0.01 everywhere in the
+/// gamut, over 200 000 such colours: measured max 0.0049 (none above 0.01;
+/// 2 000 000 with `cargo run --release --example jakob_accuracy 2000000`).
+/// Before the exact tangents, the log-z-denser z nodes and the q √z
+/// interpolation the worst was 0.016, and with the paper's uniform x, y
+/// nodes 3.1.
 #[test]
 fn round_trip_at_random_inside_the_cube() {
     let j = Jakob2019::srgb();
@@ -198,7 +271,7 @@ fn round_trip_at_random_inside_the_cube() {
         state ^= state << 17;
         (state >> 11) as f64 / (1u64 << 53) as f64
     };
-    let n = 20_000;
+    let n = 200_000;
     let (mut max, mut over, mut worst) = (0.0f64, 0usize, [0.0; 3]);
     for i in 0..n {
         let c = [next(), next(), next()];
@@ -213,8 +286,8 @@ fn round_trip_at_random_inside_the_cube() {
         over += (e > 0.01) as usize;
     }
     println!("{n} random in-cube colours: ΔE2000 max {max:.4} at {worst:?}, {over} above 0.01");
-    assert!(max < 0.02, "max {max} at {worst:?}");
-    assert!(over * 1000 < n, "{over} of {n} above 0.01");
+    assert!(max <= 0.01, "max {max} at {worst:?}");
+    assert_eq!(over, 0, "{over} of {n} above 0.01");
 }
 
 fn bt2020_in_srgb(rgb2020: [f64; 3]) -> [f64; 3] {

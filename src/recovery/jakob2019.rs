@@ -11,15 +11,15 @@
 //! The three coefficients of a colour are found by Gauss-Newton in CIELAB
 //! ([`Fitter::fit`]); for speed they are precomputed on a 3-D table over RGB
 //! ([`Table`], built by [`build_table`]), which a lookup interpolates
-//! tricubically ([`Table::lookup`], which interpolates the nodes' reflectance
-//! at three wavelengths rather than their coefficients, from the cell's 8
-//! corners' values and finite differences; see there).  As in the paper (and pbrt-v4's
+//! tricubically ([`Table::lookup`]: cubic Hermite with the fit's exact
+//! tangents, on q √z, q the quadratic's values at three wavelengths, from
+//! the cell's 8 corners; see there).  As in the paper (and pbrt-v4's
 //! `rgb2spec_opt`), the table is split by the largest channel: for each of
 //! R, G, B a cube indexed by (the largest value z, the next channel / z, the
-//! one after / z), z sampled on `smoothstep(smoothstep(k / (n − 1)))` so the
-//! nodes crowd towards black and the brightest colours, where the
-//! coefficients change fastest.
-//!
+//! one after / z), the nodes crowding towards black and the brightest
+//! colours ([`z_scale`]) and towards the cube's faces ([`xy_scale`]), where
+//! the coefficients change fastest.
+
 //! # Conventions
 //!
 //! * **Linear RGB.** Table and fit take *linear* RGB of the colourspace (no
@@ -492,13 +492,37 @@ impl Fitter {
             500.0 * (f[0] - f[1]),
             200.0 * (f[1] - f[2]),
         ];
-        let mut jac = [[0.0; 3]; 3];
-        for j in 0..3 {
-            jac[0][j] = 116.0 * df[1][j];
-            jac[1][j] = 500.0 * (df[0][j] - df[1][j]);
-            jac[2][j] = 200.0 * (df[1][j] - df[2][j]);
+        (lab, lab_rows(df))
+    }
+
+    /// d (normalised a, b, c) / d (linear r, g, b) of the fit at
+    /// `coefficients` for `rgb` (row = coefficient, column = channel), by
+    /// the implicit function theorem on Lab(n) = Lab_target(rgb): J⁻¹ ·
+    /// d Lab_target / d rgb, J = d Lab / d n.  Exact where the fit is
+    /// (its residual is 0); None where J is singular.  The table's exact
+    /// Hermite tangents ([`build_table_with`]).
+    pub fn coefficient_gradient(
+        &self,
+        coefficients: &Coefficients,
+        rgb: [f64; 3],
+    ) -> Option<[[f64; 3]; 3]> {
+        let (_, jac) = self.lab_and_jacobian(coefficients.normalised());
+        let xyz = self.target_xyz(rgb);
+        let wn = self.white_target;
+        let m = &self.rgb_to_xyz;
+        let df: [[f64; 3]; 3] = std::array::from_fn(|k| {
+            let (_, dv) = lab_f_and_derivative(xyz[k] / wn[k]);
+            m[k].map(|v| dv * v / wn[k])
+        });
+        let target = lab_rows(df);
+        let mut out = [[0.0; 3]; 3];
+        for channel in 0..3 {
+            let column = solve3(jac, target.map(|row| row[channel]))?;
+            for (row, v) in out.iter_mut().zip(column) {
+                row[channel] = v;
+            }
         }
-        (lab, jac)
+        out.iter().flatten().all(|v| v.is_finite()).then_some(out)
     }
 
     /// Levenberg–Marquardt-damped Gauss-Newton on the Lab residual from the
@@ -695,6 +719,16 @@ fn bounded(fit: Fit, max_delta_e: f64) -> Result<Fit> {
 
 /// CIE 1976 f(t) and df/dt.
 #[inline]
+/// The CIELAB rows from d f(X/Xn, Y/Yn, Z/Zn) / d v (row = X, Y, Z):
+/// d (L*, a*, b*) / d v.
+fn lab_rows(df: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    [
+        df[1].map(|v| 116.0 * v),
+        std::array::from_fn(|j| 500.0 * (df[0][j] - df[1][j])),
+        std::array::from_fn(|j| 200.0 * (df[1][j] - df[2][j])),
+    ]
+}
+
 fn lab_f_and_derivative(t: f64) -> (f64, f64) {
     const EPSILON: f64 = (24.0 / 116.0) * (24.0 / 116.0) * (24.0 / 116.0);
     if t > EPSILON {
@@ -759,8 +793,13 @@ pub fn fit(
 // ---------------------------------------------------------------------------
 // The table.
 
-/// File magic of a table part: "PJH" + format version 1.
-pub const MAGIC: [u8; 4] = *b"PJH2";
+/// File magic of a table part: "PJH" + format version 3 (1: uniform x, y
+/// nodes; 2: the paper's z nodes).
+pub const MAGIC: [u8; 4] = *b"PJH3";
+/// File magic of a tangent part ([`Table::tangents_to_bytes`]).
+pub const TANGENT_MAGIC: [u8; 4] = *b"PJT1";
+/// Bytes before the tangents: magic, resolution, channel.
+pub const TANGENT_HEADER_LEN: usize = 4 + 4 + 4;
 /// Bytes before the scale array: magic, resolution, channel, λ range.
 pub const HEADER_LEN: usize = 4 + 4 + 4 + 4 + 4;
 
@@ -772,9 +811,10 @@ pub struct Table {
     resolution: usize,
     /// `coefficients[l][((k · n + j) · n + i)]`, normalised, f32.
     coefficients: [Vec<[f32; 3]>; 3],
-    /// What the lookup reads ([`Node`]: each node's R / z at
-    /// [`SAMPLE_WAVELENGTHS`] with its finite differences), same index.
+    /// What the lookup reads ([`Node`]: each node's n √z with its
+    /// tangents and mixed differences), same index.
     nodes: [Vec<Node>; 3],
+    /// The coefficients from the quadratic's values ([`vandermonde_inverse`]).
     inverse: [[f64; 3]; 3],
     inverse_f32: [[f32; 3]; 3],
     /// The z axis (largest channel) and the x, y axes (the other two / z).
@@ -782,21 +822,23 @@ pub struct Table {
     xy_axis: Axis,
 }
 
-/// One table node as the lookup reads it: f = R / z at the three sample
-/// wavelengths q, and `d[q][m]`, m = dx + 2 dy + 4 dz ∈ 1..8, the central
-/// differences Δx^dx Δy^dy Δz^dz f, Δ f_i = f_{i+1} − f_{i−1} (indices
-/// clamped to the axis, so one-sided at its ends), as f16 bits (`d[q][0]`
-/// is 0).
+/// One table node as the lookup reads it: f = n √z, n the node's three
+/// normalised coefficients q, and `d[q][m]`, m = dx + 2 dy + 4 dz ∈ 1..8:
+/// for m = 1, 2, 4 the exact tangent along x, y, z in central-difference
+/// units ([`tangent_slopes`]: ∂f/∂v · (v_{i+1} − v_{i−1})), for the mixed
+/// m the central differences of those (Δ f_i = f_{i+1} − f_{i−1}, indices
+/// clamped: m = 3 is Δy of the x tangent, 5 Δz of x, 6 Δz of y, 7 Δz Δy of
+/// x), as f16 bits (`d[q][0]` is 0).
 ///
-/// Why: the tricubic interpolant (cubic Hermite with finite-difference
-/// tangents on each axis, [`Table::lookup`]) is a sum over the cell's eight
-/// corners of f and these seven differences times products of 1-D Hermite
-/// basis functions, so a lookup reads the 8 corner nodes — one cache line
-/// each, in 4 pairs of x neighbours — instead of the 4 × 4 × 4 nodes around
-/// the point (about 28 lines).  The differences enter with weights ≤ 0.15
-/// (first order) down to ≤ 0.003 (third), so f16's 2⁻¹¹ relative rounding
-/// is far below the interpolation error, while f keeps f32 (24 bits).
-/// 64 bytes, aligned to a cache line.
+/// Why: the tricubic interpolant (cubic Hermite on each axis,
+/// [`Table::lookup`]) is a sum over the cell's eight corners of f and these
+/// seven terms times products of 1-D Hermite basis functions, so a lookup
+/// reads the 8 corner nodes — one cache line each, in 4 pairs of x
+/// neighbours — instead of the 4 × 4 × 4 nodes around the point (about 28
+/// lines).  The terms enter with weights ≤ 0.15 (first order) down to
+/// ≤ 0.003 (third), so f16's 2⁻¹¹ relative rounding stays below the
+/// interpolation error, while f keeps f32 (24 bits).  64 bytes, aligned to
+/// a cache line.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[repr(C, align(64))]
 struct Node {
@@ -896,14 +938,24 @@ struct Interval {
     t1: f32,
 }
 
-/// Wavelengths (nm) at which the lookup interpolates the reflectance.
+/// Wavelengths (nm) at which the table holds the quadratic of R = S(q):
+/// its values there ([`Node`]), not its monomial coefficients, because
+/// a t² + b t + c cancels (|a|, |b| ≫ |q| where R is between 0 and 1) and
+/// rounding the coefficients' tangents to f16 then moves the colour 7 ×
+/// more (mean ΔE2000 3.9e-4 against 5.6e-5 in a f64 prototype).
 pub const SAMPLE_WAVELENGTHS: [f64; 3] = [440.0, 540.0, 620.0];
 
 fn sample_t() -> [f64; 3] {
     SAMPLE_WAVELENGTHS.map(|l| (l - LAMBDA_MIN) / (LAMBDA_MAX - LAMBDA_MIN))
 }
 
-/// Inverse of the Vandermonde matrix rows (t², t, 1).
+/// The quadratic a t² + b t + c at the sample wavelengths' t.
+fn at_samples([a, b, c]: [f64; 3]) -> [f64; 3] {
+    sample_t().map(|t| (a * t + b) * t + c)
+}
+
+/// Inverse of the Vandermonde matrix rows (t², t, 1): the coefficients
+/// from the values at the sample wavelengths.
 fn vandermonde_inverse(t: [f64; 3]) -> [[f64; 3]; 3] {
     let mut inv = [[0.0; 3]; 3];
     for col in 0..3 {
@@ -935,35 +987,29 @@ fn hermite_basis(d: f32, t0: f32, t1: f32) -> [f32; 4] {
     [h00, h10 * t0, h01, h11 * t1]
 }
 
-/// S⁻¹(u) = (2u − 1) / (2 √(u (1 − u))), clamped to ±1e7; one body for
-/// the f64 lookup and the f32 per-texel path.
-macro_rules! sigmoid_inverse {
-    ($name:ident, $t:ty) => {
-        #[inline(always)]
-        fn $name(u: $t) -> $t {
-            let q = u * (1.0 - u);
-            if q > 0.0 {
-                ((u - 0.5) / q.sqrt()).clamp(-1.0e7, 1.0e7)
-            } else if u >= 0.5 {
-                1.0e7
-            } else {
-                -1.0e7
-            }
-        }
-    };
-}
-sigmoid_inverse!(sigmoid_inverse, f64);
-sigmoid_inverse!(sigmoid_inverse_f32, f32);
-
 fn smoothstep(x: f64) -> f64 {
     x * x * (3.0 - 2.0 * x)
 }
 
-/// The nodes along the largest channel: smoothstep(smoothstep(k / (n − 1)))
-/// (the paper's), dense near black and near 1.
+/// The nodes along the largest channel: smoothstep(smoothstep(g)),
+/// g = t (1 + t) / 2, t = k / (n − 1).  The paper's smoothstep∘smoothstep
+/// (g = t) crowds the nodes towards black (z ≈ 27 t⁴) and towards 1
+/// (1 − z ≈ 27 (1 − t)⁴), where the coefficients change fastest; g's
+/// slope ½ at 0 moves about twice as many nodes into the dark decades
+/// (z ≈ 1.7 t⁴: node 1 at 1.2e-7, 1e-3 reached at node 9 instead of 5)
+/// and keeps the quartic crowding at 1.  Towards black the fit tends to
+/// n ∝ 1 / √z (the sigmoid's tail S(q) ≈ 1 / 4q²), and n √z, which the
+/// lookup interpolates, is smooth in log z rather than in z: its error
+/// over a dark cell goes with the cell's width in log z.  Measured (f64
+/// prototype, exact tangents) over 200 000 random in-cube colours: worst
+/// ΔE2000 0.0096 with the paper's nodes, 0.0048 with these (slope 0.44 at
+/// 0: 0.0049, but the 17³ grid's worst 3.6 × larger).
 pub fn z_scale(resolution: usize) -> Vec<f32> {
     (0..resolution)
-        .map(|k| smoothstep(smoothstep(k as f64 / (resolution - 1) as f64)) as f32)
+        .map(|k| {
+            let t = k as f64 / (resolution - 1) as f64;
+            smoothstep(smoothstep(0.5 * t * (1.0 + t))) as f32
+        })
         .collect()
 }
 
@@ -986,9 +1032,15 @@ pub fn xy_scale(resolution: usize) -> Vec<f32> {
 }
 
 impl Table {
-    /// A table from its parts (normalised coefficients per largest channel,
-    /// `resolution³` each, index `(k · n + j) · n + i`).
-    pub fn from_parts(resolution: usize, coefficients: [Vec<[f32; 3]>; 3]) -> Result<Self> {
+    /// A table from its parts per largest channel, `resolution³` each,
+    /// index `(k · n + j) · n + i`: the normalised coefficients, and each
+    /// node's tangents `slopes[l][idx][axis][q]` ([`tangent_slopes`]; as
+    /// f16 in the table, so rounded to it here).
+    pub fn from_parts(
+        resolution: usize,
+        coefficients: [Vec<[f32; 3]>; 3],
+        slopes: [Vec<[[f32; 3]; 3]>; 3],
+    ) -> Result<Self> {
         if !(2..=1024).contains(&resolution) {
             return Err(Error::OutOfDomain {
                 what: "Jakob 2019 table resolution",
@@ -996,18 +1048,33 @@ impl Table {
                 value: resolution as f64,
             });
         }
-        for part in &coefficients {
-            if part.len() != resolution * resolution * resolution {
-                return Err(Error::BatchLength {
-                    len: part.len(),
-                    bands: resolution * resolution * resolution,
-                });
+        let cube = resolution * resolution * resolution;
+        for len in coefficients
+            .iter()
+            .map(Vec::len)
+            .chain(slopes.iter().map(Vec::len))
+        {
+            if len != cube {
+                return Err(Error::BatchLength { len, bands: cube });
             }
         }
-        let t = sample_t();
+        if slopes
+            .iter()
+            .flatten()
+            .flatten()
+            .flatten()
+            .any(|v| !v.is_finite())
+        {
+            return Err(Error::OutOfDomain {
+                what: "Jakob 2019 table tangent",
+                expected: "finite",
+                value: f64::NAN,
+            });
+        }
         let zs = z_scale(resolution);
-        let nodes = std::array::from_fn(|l| build_nodes(&coefficients[l], resolution, &zs, t));
-        let inverse = vandermonde_inverse(t);
+        let nodes =
+            std::array::from_fn(|l| build_nodes(&coefficients[l], &slopes[l], resolution, &zs));
+        let inverse = vandermonde_inverse(sample_t());
         let (z_axis, xy_axis) = (
             Axis::new(z_scale(resolution)),
             Axis::new(xy_scale(resolution)),
@@ -1028,11 +1095,18 @@ impl Table {
     pub fn srgb() -> &'static Table {
         static CELL: OnceLock<Table> = OnceLock::new();
         CELL.get_or_init(|| {
-            Table::from_bytes([
-                include_bytes!("../../data/recovery/jakob2019_srgb_r.bin"),
-                include_bytes!("../../data/recovery/jakob2019_srgb_g.bin"),
-                include_bytes!("../../data/recovery/jakob2019_srgb_b.bin"),
-            ])
+            Table::from_bytes(
+                [
+                    include_bytes!("../../data/recovery/jakob2019_srgb_r.bin"),
+                    include_bytes!("../../data/recovery/jakob2019_srgb_g.bin"),
+                    include_bytes!("../../data/recovery/jakob2019_srgb_b.bin"),
+                ],
+                [
+                    include_bytes!("../../data/recovery/jakob2019_srgb_r_tangents.bin"),
+                    include_bytes!("../../data/recovery/jakob2019_srgb_g_tangents.bin"),
+                    include_bytes!("../../data/recovery/jakob2019_srgb_b_tangents.bin"),
+                ],
+            )
             .expect("the embedded Jakob 2019 sRGB table is valid")
         })
     }
@@ -1063,7 +1137,7 @@ impl Table {
     ///
     /// | offset | type | content |
     /// |---|---|---|
-    /// | 0 | 4 bytes | magic `PJH1` |
+    /// | 0 | 4 bytes | magic `PJH3` ([`MAGIC`]) |
     /// | 4 | u32 | resolution n |
     /// | 8 | u32 | largest channel l |
     /// | 12 | f32 | λ_min = 360 (t = 0) |
@@ -1090,9 +1164,34 @@ impl Table {
         out
     }
 
+    /// The tangents of largest channel `l`, little-endian:
+    ///
+    /// | offset | type | content |
+    /// |---|---|---|
+    /// | 0 | 4 bytes | magic `PJT1` ([`TANGENT_MAGIC`]) |
+    /// | 4 | u32 | resolution n |
+    /// | 8 | u32 | largest channel l |
+    /// | 12 | n³ × 9 × f16 | per node (index as the part's): for x, y, z, the tangent of (a, b, c) √z ([`tangent_slopes`]) |
+    pub fn tangents_to_bytes(&self, l: usize) -> Vec<u8> {
+        let n = self.resolution;
+        let mut out = Vec::with_capacity(TANGENT_HEADER_LEN + 18 * n * n * n);
+        out.extend_from_slice(&TANGENT_MAGIC);
+        out.extend_from_slice(&(n as u32).to_le_bytes());
+        out.extend_from_slice(&(l as u32).to_le_bytes());
+        for node in &self.nodes[l] {
+            for m in [1, 2, 4] {
+                for q in 0..3 {
+                    out.extend_from_slice(&node.d[q][m].to_le_bytes());
+                }
+            }
+        }
+        out
+    }
+
     /// Parse the three parts (largest channel R, G, B) written by
-    /// [`part_to_bytes`](Self::part_to_bytes).
-    pub fn from_bytes(parts: [&[u8]; 3]) -> Result<Self> {
+    /// [`part_to_bytes`](Self::part_to_bytes) and their tangents
+    /// ([`tangents_to_bytes`](Self::tangents_to_bytes)).
+    pub fn from_bytes(parts: [&[u8]; 3], tangents: [&[u8]; 3]) -> Result<Self> {
         let bad = |what: &'static str, value: f64| Error::OutOfDomain {
             what,
             expected: "as written by Table::part_to_bytes (see data/README.md)",
@@ -1141,39 +1240,60 @@ impl Table {
                 ));
             }
         }
-        Table::from_parts(resolution, coefficients)
+        let n = resolution;
+        let mut slopes: [Vec<[[f32; 3]; 3]>; 3] = Default::default();
+        for (l, b) in tangents.iter().enumerate() {
+            if b.len() != TANGENT_HEADER_LEN + 18 * n * n * n || b[0..4] != TANGENT_MAGIC {
+                return Err(bad("Jakob 2019 tangent part: magic/length", b.len() as f64));
+            }
+            if u32_at(b, 4) as usize != n || u32_at(b, 8) as usize != l {
+                return Err(bad("Jakob 2019 tangent part: resolution/channel", l as f64));
+            }
+            let f16_at = |o: usize| half::f16::from_le_bytes([b[o], b[o + 1]]).to_f32();
+            slopes[l] = (0..n * n * n)
+                .map(|idx| {
+                    let o = TANGENT_HEADER_LEN + 18 * idx;
+                    std::array::from_fn(|axis| {
+                        std::array::from_fn(|q| f16_at(o + 6 * axis + 2 * q))
+                    })
+                })
+                .collect();
+        }
+        Table::from_parts(resolution, coefficients, slopes)
     }
 
     /// Coefficients for linear `rgb` by tricubic interpolation of the
     /// table.  The fast path: no error is computed (use [`Jakob2019`] for
     /// that).
     ///
-    /// What is interpolated is not the coefficients themselves (pbrt) but
-    /// each node's reflectance at [`SAMPLE_WAVELENGTHS`] (440, 540, 620 nm);
-    /// the sigmoid through the three interpolated values is returned
-    /// (S⁻¹ of each, then the fixed 3 × 3 inverse Vandermonde matrix).  XYZ
-    /// is linear in R, so R interpolates far better than the coefficients,
-    /// which run off as 1/√R in the sigmoid's tails.  The interpolation is
-    /// cubic Hermite on each axis over the 4 × 4 × 4 nodes around the point
-    /// (finite-difference tangents on the non-uniform nodes, one-sided at
-    /// the table's edges), each value limited to its cell's eight corner
-    /// values so it can't overshoot.  It is evaluated in its corner form:
-    /// per axis p(d) = h₀₀ f_k + h₁₀ t0 Δ_k + h₀₁ f_{k+1} + h₁₁ t1 Δ_{k+1}
-    /// with Δ_i = f_{i+1} − f_{i−1} ([`hermite_basis`]), so the tensor
-    /// product is a sum over the cell's 8 corners of f and its 7 mixed
-    /// differences, which each [`Node`] stores (the differences as f16):
-    /// 8 cache lines a lookup instead of ~28, 24 FMAs of 8 lanes.
+    /// What is interpolated is q √z: q the quadratic a t² + b t + c at the
+    /// three [`SAMPLE_WAVELENGTHS`] (a fixed linear map of the normalised
+    /// coefficients, undone by the 3 × 3 inverse Vandermonde matrix), z
+    /// the largest channel.  Towards black the fit's coefficients run off
+    /// as 1 / √z (the sigmoid's tail, S(q) ≈ 1 / 4q², keeps the shape) and
+    /// q √z tends to a constant; q rather than (a, b, c) because the
+    /// monomial coefficients cancel and their f16 tangents would move the
+    /// colour 7 × more.  The interpolation is cubic Hermite on each axis
+    /// with the fit's *exact* first derivatives as tangents
+    /// ([`Fitter::coefficient_gradient`], stored per node in the table's
+    /// tangent files) and central differences of those for the mixed
+    /// terms.  Finite-difference tangents on these non-uniform nodes are
+    /// only first-order accurate: with them (and R / z at the three
+    /// wavelengths interpolated, the previous scheme) the worst colour was
+    /// ΔE2000 0.016.  It is evaluated in its corner form: per axis
+    /// p(d) = h₀₀ f_k + h₁₀ t0 Δ_k + h₀₁ f_{k+1} + h₁₁ t1 Δ_{k+1}
+    /// ([`hermite_basis`]; Δ a tangent in units of v_{k+1} − v_{k−1}), so
+    /// the tensor product is a sum over the cell's 8 corners of f and its 7
+    /// tangent terms, which each [`Node`] stores (the terms as f16): 8 cache
+    /// lines a lookup instead of ~28, 24 FMAs of 8 lanes.
     ///
-    /// Along z the interpolated quantity is R / z, which tends to a fixed
-    /// shape towards black; the x, y nodes are denser near 0 and 1
-    /// ([`xy_scale`]).  Over the 17³ sRGB grid the round-trip ΔE2000 is max
-    /// 4.3e-3 / mean 9.3e-5 (8.4e-5 with f32 differences: f16's rounding
-    /// shows in the mean only); over 200 000 random in-cube colours skewed
-    /// towards dark and saturated ones, max 0.016, 19 (0.01 %) above 0.01 —
-    /// all with a channel below 1 % of the largest (`cargo run --release
-    /// --example jakob_accuracy`).  (Trilinear on
-    /// coefficients, pbrt's way, with uniform x, y: 0.10 on the grid, 3.1
-    /// at random.)  [`Jakob2019::recover`] reports the error and
+    /// Over the 17³ sRGB grid the round-trip ΔE2000 is max 4.0e-4 / mean
+    /// 5.3e-5; over 200 000 random in-cube colours skewed towards dark and
+    /// saturated ones, max 0.0049, and over 2 000 000, max 0.0064 — none
+    /// above issue 4's 0.01 (`cargo run --release --example
+    /// jakob_accuracy`).  (Trilinear on coefficients, pbrt's way, with
+    /// uniform x, y: 0.10 on the grid, 3.1 at random.)
+    /// [`Jakob2019::recover`] reports the error and
     /// [`Jakob2019::recover_bounded`] refines by a direct fit.
     /// Components are clamped to [0, 1] first (NaN → 0), so any
     /// input gives a valid reflectance; for RGB outside the cube that is a
@@ -1189,8 +1309,8 @@ impl Table {
         match self.interpolate(rgb.map(|v| v as f32), Kernel::best()) {
             Interpolated::Black(l) => self.node(l, 0, 0, 0).map(f64::from),
             Interpolated::Values { u, z } => {
-                // R = z · (R / z), then the sigmoid through the three values.
-                let q = u.map(|v| sigmoid_inverse(v as f64 * z as f64));
+                let root = (z as f64).sqrt();
+                let q = u.map(|v| v as f64 / root);
                 let m = &self.inverse;
                 [0, 1, 2].map(|r| m[r][0] * q[0] + m[r][1] * q[1] + m[r][2] * q[2])
             }
@@ -1277,7 +1397,7 @@ impl Table {
         [a, b, c]
     }
 
-    /// [`finish_f32`](Self::finish_f32) in SSE lanes: R / z in lanes
+    /// [`finish_f32`](Self::finish_f32) in SSE lanes: q √z in lanes
     /// [u0, u1, u2, ·] and z → the normalised coefficients [a, b, c, ·].
     ///
     /// # Safety
@@ -1291,15 +1411,7 @@ impl Table {
         z: f32,
     ) -> std::arch::x86_64::__m128 {
         use std::arch::x86_64::*;
-        let u = _mm_mul_ps(u, _mm_set1_ps(z));
-        // S⁻¹(u) = (u − ½) / √(u (1 − u)), ±1e7 where u (1 − u) ≤ 0.
-        let half = _mm_set1_ps(0.5);
-        let q = _mm_mul_ps(u, _mm_sub_ps(_mm_set1_ps(1.0), u));
-        let big = _mm_set1_ps(1.0e7);
-        let x = _mm_div_ps(_mm_sub_ps(u, half), _mm_sqrt_ps(q));
-        let x = _mm_min_ps(_mm_max_ps(x, _mm_set1_ps(-1.0e7)), big);
-        let edge = _mm_blendv_ps(_mm_set1_ps(-1.0e7), big, _mm_cmpge_ps(u, half));
-        let x = _mm_blendv_ps(x, edge, _mm_cmple_ps(q, _mm_setzero_ps()));
+        let x = _mm_div_ps(u, _mm_set1_ps(z.sqrt()));
         // Rows of the inverse Vandermonde matrix times x, as columns.
         let m = &self.inverse_f32;
         let col = |j: usize| _mm_setr_ps(m[0][j], m[1][j], m[2][j], 0.0);
@@ -1398,7 +1510,8 @@ impl Table {
         match interpolated {
             Interpolated::Black(l) => self.node(l, 0, 0, 0),
             Interpolated::Values { u, z } => {
-                let q = u.map(|v| sigmoid_inverse_f32(v * z));
+                let root = z.sqrt();
+                let q = u.map(|v| v / root);
                 let m = &self.inverse_f32;
                 [0, 1, 2].map(|r| m[r][0] * q[0] + m[r][1] * q[1] + m[r][2] * q[2])
             }
@@ -1406,7 +1519,7 @@ impl Table {
     }
 
     /// Clamp to [0, 1] (NaN → 0), pick the largest channel (ties as pbrt)
-    /// and interpolate R / z there with `kernel`.
+    /// and interpolate q √z there with `kernel`.
     #[inline(always)]
     fn interpolate(&self, rgb: [f32; 3], kernel: Kernel) -> Interpolated {
         self.combine(self.prepare(rgb), kernel)
@@ -1524,7 +1637,7 @@ impl Kernel {
 enum Interpolated {
     /// RGB = 0 (to 1e-10): the largest channel's black node.
     Black(usize),
-    /// R / z at the sample wavelengths, and z.
+    /// q √z (q the quadratic at the sample wavelengths), and z.
     Values { u: [f32; 3], z: f32 },
 }
 
@@ -1576,15 +1689,14 @@ impl Cell<'_> {
         unsafe { self.nodes.get_unchecked(i) }
     }
 
-    /// The scalar reference: R / z at the three sample wavelengths,
-    /// Σ_corners Σ_m bx[2a + dx] · (by[2b + dy] · bz[2c + dz]) · node[q][m],
-    /// each limited to its eight corner values (the cubic may overshoot
-    /// where R changes steeply; the limit keeps it inside (0, 1) and off
-    /// the sigmoid's tails).
+    /// The scalar reference: q √z (q the quadratic at the three sample
+    /// wavelengths),
+    /// Σ_corners Σ_m bx[2a + dx] · (by[2b + dy] · bz[2c + dz]) · node[q][m].
+    /// Not limited to the corner values: any quadratic gives a
+    /// reflectance in (0, 1), and q √z may well peak inside a cell.
     fn sum(&self) -> [f32; 3] {
         let [bx, by, bz] = self.basis;
         let mut out = [0.0f32; 3];
-        let (mut lo, mut hi) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
         for corner in 0..8 {
             let (a, b, c) = (corner & 1, (corner >> 1) & 1, corner >> 2);
             let node = self.corner(corner);
@@ -1599,12 +1711,8 @@ impl Cell<'_> {
                     *o += w * v;
                 }
             }
-            for q in 0..3 {
-                lo[q] = lo[q].min(node.f[q]);
-                hi[q] = hi[q].max(node.f[q]);
-            }
         }
-        [0, 1, 2].map(|q| out[q].clamp(lo[q], hi[q]))
+        out
     }
 
     /// [`sum`](Self::sum) on AVX2 + FMA + F16C, in lanes [u0, u1, u2, ·]:
@@ -1650,7 +1758,6 @@ impl Cell<'_> {
         // (corners with c = 0, 1) halve the FMA dependency chains.
         let mut acc = [[_mm256_setzero_ps(); 3]; 2];
         let mut acc_f = [_mm_setzero_ps(); 2];
-        let (mut lo, mut hi) = (_mm_set1_ps(f32::INFINITY), _mm_set1_ps(f32::NEG_INFINITY));
         for corner in 0..8 {
             let (a, b, c) = (corner & 1, (corner >> 1) & 1, corner >> 2);
             let w = _mm256_mul_ps(x[a], yz[c][b]);
@@ -1663,8 +1770,6 @@ impl Cell<'_> {
             // SAFETY: f is four f32, aligned to 16.
             let f = unsafe { _mm_load_ps(node.f.as_ptr()) };
             acc_f[c] = _mm_fmadd_ps(_mm_broadcastss_ps(_mm256_castps256_ps128(w)), f, acc_f[c]);
-            lo = _mm_min_ps(lo, f);
-            hi = _mm_max_ps(hi, f);
         }
         let acc = [0, 1, 2].map(|q| _mm256_add_ps(acc[0][q], acc[1][q]));
         let acc_f = _mm_add_ps(acc_f[0], acc_f[1]);
@@ -1673,7 +1778,7 @@ impl Cell<'_> {
         let s22 = _mm256_hadd_ps(acc[2], acc[2]);
         let s = _mm256_hadd_ps(s01, s22);
         let s = _mm_add_ps(_mm256_castps256_ps128(s), _mm256_extractf128_ps::<1>(s));
-        _mm_min_ps(_mm_max_ps(_mm_add_ps(s, acc_f), lo), hi)
+        _mm_add_ps(s, acc_f)
     }
 
     /// [`sum_lanes_avx2`](Self::sum_lanes_avx2) as an array.
@@ -1691,61 +1796,58 @@ impl Cell<'_> {
 }
 
 /// The [`Node`]s of one largest channel from its normalised coefficients
-/// (index `(k · n + j) · n + i`), in f64 and rounded once to f32.
-fn build_nodes(part: &[[f32; 3]], n: usize, zs: &[f32], t: [f64; 3]) -> Vec<Node> {
+/// and tangents (index `(k · n + j) · n + i`), in f64 and rounded once.
+fn build_nodes(part: &[[f32; 3]], slopes: &[[[f32; 3]; 3]], n: usize, zs: &[f32]) -> Vec<Node> {
     let n2 = n * n;
-    // f = R / z, not R: towards black R / z tends to a constant shape (the
-    // sigmoid's tail, S(q) ≈ 1 / 4q², so c ∝ 1/√z keeps it), which
-    // interpolates along z almost exactly.  Node 0 (black) takes node 1's:
+    // f = q √z, q the quadratic at the sample wavelengths (a linear
+    // function of the coefficients n): towards black n grows as 1 / √z
+    // (the sigmoid's tail, S(q) ≈ 1 / 4q²) and n √z tends to a constant
+    // shape, which interpolates along z almost exactly.  Node 0 (black) takes node 1's:
     // the limit.
     let f: Vec<[f64; 3]> = (0..part.len())
-        .into_par_iter()
         .map(|idx| {
             let k = (idx / n2).max(1);
-            let [a, b, c] = part[k * n2 + idx % n2].map(f64::from);
-            t.map(|t| sigmoid((a * t + b) * t + c) / zs[k] as f64)
+            let root = (zs[k] as f64).sqrt();
+            at_samples(part[k * n2 + idx % n2].map(f64::from)).map(|v| v * root)
         })
         .collect();
+    // The tangents rounded to f16 first, so the mixed differences are
+    // those of what the node stores.
+    let slope =
+        |idx: usize, axis: usize| slopes[idx][axis].map(|v| half::f16::from_f32(v).to_f64());
     let mut nodes = Vec::with_capacity(part.len());
     huge_pages(&mut nodes);
     (0..part.len())
         .into_par_iter()
         .map(|idx| {
-            let at = [idx % n, (idx / n) % n, idx / n2];
-            // Δx^dx Δy^dy Δz^dz f, m = dx + 2 dy + 4 dz: along each
-            // differenced axis the neighbours (i + 1, +) and (i − 1, −),
-            // clamped; along the others i itself.
-            let difference = |m: usize| -> [f64; 3] {
-                let taps = |axis: usize| -> ([usize; 2], [f64; 2], usize) {
-                    let i = at[axis];
-                    if m >> axis & 1 == 1 {
-                        ([(i + 1).min(n - 1), i.saturating_sub(1)], [1.0, -1.0], 2)
-                    } else {
-                        ([i, i], [1.0, 0.0], 1)
-                    }
-                };
-                let ((xi, xs, xn), (yi, ys, yn), (zi, zs, zn)) = (taps(0), taps(1), taps(2));
-                let mut sum = [0.0f64; 3];
-                for c in 0..zn {
-                    for b in 0..yn {
-                        for a in 0..xn {
-                            let w = xs[a] * ys[b] * zs[c];
-                            let v = f[(zi[c] * n + yi[b]) * n + xi[a]];
-                            for (s, v) in sum.iter_mut().zip(v) {
-                                *s += w * v;
-                            }
-                        }
-                    }
-                }
-                sum
+            // Δ along `axis` of `value`: (i + 1) − (i − 1), clamped.
+            let along = |axis: usize, idx: usize, value: &dyn Fn(usize) -> [f64; 3]| {
+                let i = [idx % n, (idx / n) % n, idx / n2][axis];
+                let stride = [1, n, n2][axis];
+                let (up, down) = ((i + 1).min(n - 1), i.saturating_sub(1));
+                let (a, b) = (
+                    value(idx - i * stride + up * stride),
+                    value(idx - i * stride + down * stride),
+                );
+                [0, 1, 2].map(|q| a[q] - b[q])
             };
-            let diffs: [[f64; 3]; 8] = std::array::from_fn(difference);
-            // Clamped to f16's range, so never ∞ (0 · ∞ = NaN in the sum);
-            // the sRGB table's largest is 0.27.  Slot 0 (f itself) is 0.
+            let x = |i: usize| slope(i, 0);
+            let xy = |i: usize| along(1, i, &x);
+            let terms: [[f64; 3]; 8] = [
+                [0.0; 3],
+                x(idx),
+                slope(idx, 1),
+                xy(idx),
+                slope(idx, 2),
+                along(2, idx, &x),
+                along(2, idx, &|i| slope(i, 1)),
+                along(2, idx, &xy),
+            ];
+            // Clamped to f16's range, so never ∞ (0 · ∞ = NaN in the sum).
             let d = std::array::from_fn(|q| {
                 std::array::from_fn(|m| match m {
                     0 => 0,
-                    _ => half::f16::from_f64(diffs[m][q].clamp(-65504.0, 65504.0)).to_bits(),
+                    _ => half::f16::from_f64(terms[m][q].clamp(-65504.0, 65504.0)).to_bits(),
                 })
             });
             let [f0, f1, f2] = f[idx].map(|v| v as f32);
@@ -1801,54 +1903,121 @@ pub fn build_table_with(fitter: &Fitter, resolution: usize) -> Result<Table> {
     let scale = z_scale(n);
     let xy = xy_scale(n);
     // One task per (l, j) row: n columns × n z nodes.
-    let rows: Vec<(usize, usize, Vec<[f32; 3]>)> = (0..3 * n)
+    type Row = (usize, usize, Vec<[f32; 3]>, Vec<[[f32; 3]; 3]>);
+    let rows: Vec<Row> = (0..3 * n)
         .into_par_iter()
         .map(|task| {
             let (l, j) = (task / n, task % n);
             let y = xy[j] as f64;
-            let mut row = vec![[0.0f32; 3]; n * n]; // [k][i]
+            let rgb_at = |k: usize, i: usize| {
+                let z = scale[k] as f64;
+                let mut rgb = [0.0; 3];
+                rgb[l] = z;
+                rgb[(l + 1) % 3] = xy[i] as f64 * z;
+                rgb[(l + 2) % 3] = y * z;
+                rgb
+            };
+            let mut row = vec![Coefficients::constant(0.5); n * n]; // [k][i]
             let start_k = n / 5;
             let mut column_start: Option<Coefficients> = None;
             for i in (0..n).rev() {
-                let x = xy[i] as f64;
-                let rgb_at = |k: usize| {
-                    let z = scale[k] as f64;
-                    let mut rgb = [0.0; 3];
-                    rgb[l] = z;
-                    rgb[(l + 1) % 3] = x * z;
-                    rgb[(l + 2) % 3] = y * z;
-                    rgb
-                };
-                let first = fitter.fit(rgb_at(start_k), column_start);
+                let first = fitter.fit(rgb_at(start_k, i), column_start);
                 column_start = Some(first.coefficients);
-                let mut store = |k: usize, c: &Coefficients| {
-                    row[k * n + i] = c.normalised().map(|v| v as f32);
-                };
-                store(start_k, &first.coefficients);
+                row[start_k * n + i] = first.coefficients;
                 let mut c = first.coefficients;
                 for k in start_k + 1..n {
-                    c = fitter.fit(rgb_at(k), Some(c)).coefficients;
-                    store(k, &c);
+                    c = fitter.fit(rgb_at(k, i), Some(c)).coefficients;
+                    row[k * n + i] = c;
                 }
                 let mut c = first.coefficients;
                 for k in (0..start_k).rev() {
-                    c = fitter.fit(rgb_at(k), Some(c)).coefficients;
-                    store(k, &c);
+                    c = fitter.fit(rgb_at(k, i), Some(c)).coefficients;
+                    row[k * n + i] = c;
                 }
             }
-            (l, j, row)
+            let slopes = (0..n * n)
+                .map(|at| {
+                    let (k, i) = (at / n, at % n);
+                    // Black: node 1's x, y slopes and a flat z (the
+                    // interpolated n √z tends to a constant).
+                    let node_slopes = tangent_slopes(
+                        fitter,
+                        l,
+                        &row[k.max(1) * n + i],
+                        rgb_at(k.max(1), i),
+                        [&xy, &xy, &scale],
+                        [i, j, k.max(1)],
+                    );
+                    if k == 0 {
+                        [node_slopes[0], node_slopes[1], [0.0; 3]]
+                    } else {
+                        node_slopes
+                    }
+                })
+                .collect();
+            let coefficients = row
+                .iter()
+                .map(|c| c.normalised().map(|v| v as f32))
+                .collect();
+            (l, j, coefficients, slopes)
         })
         .collect();
     let mut coefficients: [Vec<[f32; 3]>; 3] =
         std::array::from_fn(|_| vec![[0.0f32; 3]; n * n * n]);
-    for (l, j, row) in rows {
+    let mut slopes: [Vec<[[f32; 3]; 3]>; 3] =
+        std::array::from_fn(|_| vec![[[0.0f32; 3]; 3]; n * n * n]);
+    for (l, j, row, row_slopes) in rows {
         for k in 0..n {
             for i in 0..n {
                 coefficients[l][(k * n + j) * n + i] = row[k * n + i];
+                slopes[l][(k * n + j) * n + i] = row_slopes[k * n + i];
             }
         }
     }
-    Table::from_parts(n, coefficients)
+    Table::from_parts(n, coefficients, slopes)
+}
+
+/// The Hermite tangents of one node, as the lookup reads them: for each
+/// axis v ∈ (x, y, z), d(q √z)/dv · (v_{i+1} − v_{i−1}) (indices clamped
+/// to the axis), q the quadratic at the [`SAMPLE_WAVELENGTHS`] — in the units of the
+/// central difference Δ f_i = f_{i+1} − f_{i−1} that the lookup's basis
+/// ([`hermite_basis`]) scales, so exact tangents and differences share it.
+/// From [`Fitter::coefficient_gradient`] (exact at the fitted node) and
+/// the node's RGB: r_l = z, r_{l+1} = x z, r_{l+2} = y z; 0 where the
+/// gradient is undefined, limited to ±65504 (f16).
+fn tangent_slopes(
+    fitter: &Fitter,
+    l: usize,
+    coefficients: &Coefficients,
+    rgb: [f64; 3],
+    axes: [&[f32]; 3],
+    at: [usize; 3],
+) -> [[f32; 3]; 3] {
+    let Some(grad) = fitter.coefficient_gradient(coefficients, rgb) else {
+        return [[0.0; 3]; 3];
+    };
+    let z = rgb[l];
+    let (x, y) = (rgb[(l + 1) % 3] / z, rgb[(l + 2) % 3] / z);
+    let (rz, n) = (z.sqrt(), coefficients.normalised());
+    // d rgb / d (x, y, z).
+    let mut d_rgb = [[0.0; 3]; 3];
+    d_rgb[0][(l + 1) % 3] = z;
+    d_rgb[1][(l + 2) % 3] = z;
+    d_rgb[2][l] = 1.0;
+    d_rgb[2][(l + 1) % 3] = x;
+    d_rgb[2][(l + 2) % 3] = y;
+    std::array::from_fn(|axis| {
+        let nodes = axes[axis];
+        let i = at[axis];
+        let spacing = (nodes[(i + 1).min(nodes.len() - 1)] - nodes[i.saturating_sub(1)]) as f64;
+        let dg: [f64; 3] = std::array::from_fn(|q| {
+            let dn: f64 = (0..3).map(|c| grad[q][c] * d_rgb[axis][c]).sum();
+            rz * dn + if axis == 2 { n[q] / (2.0 * rz) } else { 0.0 }
+        });
+        // Within f16's range, as the table stores it (only next to white,
+        // where n runs off towards +∞, does it pass 1e4).
+        at_samples(dg).map(|v| (v * spacing).clamp(-65504.0, 65504.0) as f32)
+    })
 }
 
 // ---------------------------------------------------------------------------
@@ -2041,100 +2210,97 @@ mod tests {
             .collect()
     }
 
-    /// The tricubic interpolant straight from its definition: cubic
-    /// Hermite weights on the 4 × 4 × 4 nodes around the point (indices
-    /// clamped to the table) times R / z computed in f64 from the nodes'
-    /// coefficients, limited to the cell's corner values.  Returns
-    /// (R / z at the three sample wavelengths, z), None for black.
-    fn tricubic_definition(table: &Table, rgb: [f32; 3]) -> Option<([f64; 3], f64)> {
-        let (l, rgb) = Table::largest(rgb);
-        let z = rgb[l];
-        if z <= 1e-10 {
-            return None;
-        }
+    /// The cubic Hermite interpolant from its definition, along x between
+    /// two nodes (y, z on nodes, so the other axes' weights are 0 or 1):
+    /// p(d) = h₀₀ f_i + h₁₀ h f′_i + h₀₁ f_{i+1} + h₁₁ h f′_{i+1}, h the
+    /// interval, f = q √z from the node's coefficients and f′ the stored
+    /// tangent (f16, in units of v_{i+1} − v_{i−1}), all in f64.
+    fn hermite_along_x(table: &Table, l: usize, k: usize, j: usize, i: usize, x: f64) -> [f64; 3] {
         let n = table.resolution;
-        let t = sample_t();
-        let f = |k: usize, j: usize, i: usize| -> [f64; 3] {
-            let k = k.max(1); // black takes node 1's R / z
-            let [a, b, c] = table.node(l, k, j, i).map(f64::from);
-            t.map(|t| sigmoid((a * t + b) * t + c) / table.scale()[k] as f64)
+        let v = |i: usize| table.xy_nodes()[i] as f64;
+        let z = table.scale()[k] as f64;
+        let f = |i: usize| at_samples(table.node(l, k, j, i).map(f64::from)).map(|q| q * z.sqrt());
+        let tangent = |i: usize| {
+            let node = &table.nodes[l][(k * n + j) * n + i];
+            let s = v((i + 1).min(n - 1)) - v(i.saturating_sub(1));
+            [0, 1, 2].map(|q| half::f16::from_bits(node.d[q][1]).to_f64() / s)
         };
-        // 1-D: p = b0 f_k + b1 (f_{k+1} − f_{k−1}) + b2 f_{k+1} + b3 (f_{k+2} − f_k).
-        let weights = |axis: &Axis, v: f32| {
-            let (k, [b0, b1, b2, b3]) = axis.basis(v);
-            let idx = [k.saturating_sub(1), k, k + 1, (k + 2).min(n - 1)];
-            let w = [-b1, b0 - b3, b2 + b1, b3].map(f64::from);
-            (k, idx, w)
-        };
-        let (x, y) = (rgb[(l + 1) % 3] / z, rgb[(l + 2) % 3] / z);
-        let (wx, wy, wz) = (
-            weights(&table.xy_axis, x),
-            weights(&table.xy_axis, y),
-            weights(&table.z_axis, z),
-        );
-        let mut u = [0.0f64; 3];
-        for (&kk, &cz) in wz.1.iter().zip(&wz.2) {
-            for (&jj, &cy) in wy.1.iter().zip(&wy.2) {
-                for (&ii, &cx) in wx.1.iter().zip(&wx.2) {
-                    let v = f(kk, jj, ii);
-                    for q in 0..3 {
-                        u[q] += cz * cy * cx * v[q];
-                    }
-                }
-            }
-        }
-        let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-        for corner in 0..8 {
-            let v = f(
-                wz.0 + (corner >> 2),
-                wy.0 + ((corner >> 1) & 1),
-                wx.0 + (corner & 1),
-            );
-            for q in 0..3 {
-                lo[q] = lo[q].min(v[q]);
-                hi[q] = hi[q].max(v[q]);
-            }
-        }
-        Some(([0, 1, 2].map(|q| u[q].clamp(lo[q], hi[q])), z as f64))
+        let h = v(i + 1) - v(i);
+        let d = (x - v(i)) / h;
+        let (d2, d3) = (d * d, d * d * d);
+        let b = [
+            2.0 * d3 - 3.0 * d2 + 1.0,
+            d3 - 2.0 * d2 + d,
+            3.0 * d2 - 2.0 * d3,
+            d3 - d2,
+        ];
+        let (f0, f1, t0, t1) = (f(i), f(i + 1), tangent(i), tangent(i + 1));
+        [0, 1, 2].map(|q| b[0] * f0[q] + b[1] * h * t0[q] + b[2] * f1[q] + b[3] * h * t1[q])
     }
 
-    /// The table's corner form (f + f16 differences, [`Node`]) against the
-    /// 64-node definition, as reflectance R = z · (R / z): measured 2.9e-6
-    /// absolute worst over these 20 000 colours (f32 values and f16
-    /// differences); bound 1e-5.  (A reflectance error of 1e-5 moves CIELAB
-    /// by ≤ 1e-3.)
+    /// The corner form ([`Node`]: f + f16 tangents and differences,
+    /// [`Cell::sum`]) is the Hermite interpolant: at the nodes it returns
+    /// the node's q √z, and along x between nodes the 1-D Hermite of
+    /// [`hermite_along_x`] — measured worst 1.9e-7 relative to the largest
+    /// |q √z| of the cell (f32 arithmetic; bound 1e-5).
     #[test]
-    fn corner_form_is_the_tricubic_definition() {
+    fn corner_form_is_the_hermite_interpolant() {
         let table = Table::srgb();
+        let n = table.resolution;
         let mut worst = 0.0f64;
-        for rgb in random_rgb(20_000) {
-            let Some((want, z)) = tricubic_definition(table, rgb) else {
+        let mut state = 0x853c_49e6_748f_ea9bu64;
+        let mut next = |m: usize| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as usize % m
+        };
+        for case in 0..4000 {
+            let (l, k, j, i) = (next(3), 1 + next(n - 1), next(n), next(n - 1));
+            let (v0, v1) = (table.xy_nodes()[i], table.xy_nodes()[i + 1]);
+            // At the node itself for some cases, else inside the interval.
+            let x = if case % 4 == 0 {
+                v0
+            } else {
+                v0 + (v1 - v0) * (1 + next(999)) as f32 / 1000.0
+            };
+            let z = table.scale()[k];
+            let mut rgb = [0.0f32; 3];
+            rgb[l] = z;
+            rgb[(l + 1) % 3] = x * z;
+            rgb[(l + 2) % 3] = table.xy_nodes()[j] * z;
+            let Prepared::Cell(cell) = table.prepare(rgb) else {
                 continue;
             };
-            let Interpolated::Values { u, z: zu } = table.interpolate(rgb, Kernel::Scalar) else {
-                panic!("{rgb:?}: not black");
-            };
-            assert_eq!(zu as f64, z);
+            // Only where the lookup lands on this cell with y, z on nodes.
+            let on_nodes = cell.basis[1][..] == [1.0, 0.0, 0.0, 0.0]
+                && cell.basis[2][..] == [1.0, 0.0, 0.0, 0.0];
+            if Table::largest(rgb).0 != l || !on_nodes || cell.base != (k * n + j) * n + i {
+                continue;
+            }
+            let x_used = (rgb[(l + 1) % 3] / z) as f64;
+            let want = hermite_along_x(table, l, k, j, i, x_used);
+            let got = cell.sum();
+            let scale = want.iter().fold(1e-30f64, |m, v| m.max(v.abs()));
             for q in 0..3 {
-                worst = worst.max(((u[q] as f64 - want[q]) * z).abs());
+                worst = worst.max((got[q] as f64 - want[q]).abs() / scale);
             }
         }
-        println!("corner form vs 64-node tricubic: {worst:e} in R");
-        assert!(worst <= 1e-5, "{worst}");
+        println!("corner form vs 1-D Hermite definition: {worst:e} relative");
+        assert!(worst > 0.0 && worst <= 1e-5, "{worst}");
     }
 
     /// Every dispatch level against the scalar references, on the same
     /// input (levels: scalar, and AVX2 + FMA + F16C where present; an
-    /// AVX-512 machine runs the AVX2 kernels): the corner sum (R / z) to
-    /// 1e-6 relative (measured 6.0e-7: FMA and summation order), the sigmoid
-    /// to 1e-5 relative (measured 7.7e-6: the quadratic's terms reach ±1e3
-    /// and cancel, so FMA vs separate rounding shows), the coefficients
-    /// from the same sum bit for bit (the SSE S⁻¹ and matrix do the scalar
-    /// operations in the same order), and end to end — the single-RGB
-    /// paths `lookup_f32` + `eval_normalised_f32` and `spectrum_f32`, and
-    /// the batch `spectra_f32` — to 1e-4 absolute in R (S⁻¹ of values near
-    /// 0 or 1 amplifies the sum's rounding differences in the coefficients;
-    /// measured 5.6e-5).
+    /// AVX-512 machine runs the AVX2 kernels): the corner sum (q √z) to
+    /// 1e-6 of its largest component (measured 6.1e-7: FMA and summation
+    /// order), the sigmoid to 1e-5 relative (measured 7.8e-6: the
+    /// quadratic's terms reach ±1e3 and cancel, so FMA vs separate rounding
+    /// shows), the coefficients from the same sum bit for bit (the SSE
+    /// division and matrix do the scalar operations in the same order), and
+    /// end to end — the single-RGB paths `lookup_f32` +
+    /// `eval_normalised_f32` and `spectrum_f32`, and the batch
+    /// `spectra_f32` — to 1e-4 absolute in R (measured 2.1e-5).
     #[test]
     fn simd_kernels_match_the_scalar_reference() {
         if !use_avx2() {
@@ -2153,8 +2319,10 @@ mod tests {
                 let (u, z) = (cell.sum(), cell.z);
                 // SAFETY: AVX2 + FMA + F16C checked above.
                 let v = unsafe { cell.sum_avx2() };
+                // Relative to the largest of the three: q √z changes sign.
+                let scale = u.iter().fold(f32::MIN_POSITIVE, |m, v| m.max(v.abs()));
                 for q in 0..3 {
-                    worst_u = worst_u.max(rel(v[q], u[q]));
+                    worst_u = worst_u.max((v[q] - u[q]).abs() / scale);
                 }
                 // The same sum through both finishes.
                 let scalar = table.finish_f32(Interpolated::Values { u: v, z });

@@ -1335,7 +1335,10 @@ impl Table {
     /// One RGB's reflectance at the normalised wavelengths `t`
     /// ([`normalised_wavelengths`]) into `out` (the shorter length wins):
     /// [`lookup_f32`](Self::lookup_f32) then [`eval_normalised_f32`] in one
-    /// CPU dispatch, the per-texel path of a renderer.
+    /// CPU dispatch.  For many texels prefer [`spectra_f32`](Self::spectra_f32):
+    /// a lone lookup whose table lines are not in cache waits one memory
+    /// round trip (≈ 130 ns per RGB at 32 wavelengths here, against ≈ 65 ns
+    /// from L2 or in a batch).
     #[inline]
     pub fn spectrum_f32(&self, rgb: [f32; 3], t: &[f32], out: &mut [f32]) {
         #[cfg(target_arch = "x86_64")]

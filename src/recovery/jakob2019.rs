@@ -1034,8 +1034,9 @@ pub fn xy_scale(resolution: usize) -> Vec<f32> {
 impl Table {
     /// A table from its parts per largest channel, `resolution³` each,
     /// index `(k · n + j) · n + i`: the normalised coefficients, and each
-    /// node's tangents `slopes[l][idx][axis][q]` ([`tangent_slopes`]; as
-    /// f16 in the table, so rounded to it here).
+    /// node's tangents `slopes[l][idx][axis][q]` of q √z, q the quadratic
+    /// at the [`SAMPLE_WAVELENGTHS`] ([`tangent_slopes`]; the table holds
+    /// them as f16, so they are rounded to it here).
     pub fn from_parts(
         resolution: usize,
         coefficients: [Vec<[f32; 3]>; 3],
@@ -1171,7 +1172,7 @@ impl Table {
     /// | 0 | 4 bytes | magic `PJT1` ([`TANGENT_MAGIC`]) |
     /// | 4 | u32 | resolution n |
     /// | 8 | u32 | largest channel l |
-    /// | 12 | n³ × 9 × f16 | per node (index as the part's): for x, y, z, the tangent of (a, b, c) √z ([`tangent_slopes`]) |
+    /// | 12 | n³ × 9 × f16 | per node (index as the part's): for x, y, z, the tangent of q √z, q = the quadratic at the [`SAMPLE_WAVELENGTHS`] ([`tangent_slopes`]) |
     pub fn tangents_to_bytes(&self, l: usize) -> Vec<u8> {
         let n = self.resolution;
         let mut out = Vec::with_capacity(TANGENT_HEADER_LEN + 18 * n * n * n);
@@ -1805,9 +1806,10 @@ fn build_nodes(part: &[[f32; 3]], slopes: &[[[f32; 3]; 3]], n: usize, zs: &[f32]
     // f = q √z, q the quadratic at the sample wavelengths (a linear
     // function of the coefficients n): towards black n grows as 1 / √z
     // (the sigmoid's tail, S(q) ≈ 1 / 4q²) and n √z tends to a constant
-    // shape, which interpolates along z almost exactly.  Node 0 (black) takes node 1's:
-    // the limit.
+    // shape, which interpolates along z almost exactly.  Node 0 (black)
+    // takes node 1's: the limit.
     let f: Vec<[f64; 3]> = (0..part.len())
+        .into_par_iter()
         .map(|idx| {
             let k = (idx / n2).max(1);
             let root = (zs[k] as f64).sqrt();
@@ -1942,7 +1944,7 @@ pub fn build_table_with(fitter: &Fitter, resolution: usize) -> Result<Table> {
                 .map(|at| {
                     let (k, i) = (at / n, at % n);
                     // Black: node 1's x, y slopes and a flat z (the
-                    // interpolated n √z tends to a constant).
+                    // interpolated q √z tends to a constant).
                     let node_slopes = tangent_slopes(
                         fitter,
                         l,
@@ -1982,9 +1984,10 @@ pub fn build_table_with(fitter: &Fitter, resolution: usize) -> Result<Table> {
 
 /// The Hermite tangents of one node, as the lookup reads them: for each
 /// axis v ∈ (x, y, z), d(q √z)/dv · (v_{i+1} − v_{i−1}) (indices clamped
-/// to the axis), q the quadratic at the [`SAMPLE_WAVELENGTHS`] — in the units of the
-/// central difference Δ f_i = f_{i+1} − f_{i−1} that the lookup's basis
-/// ([`hermite_basis`]) scales, so exact tangents and differences share it.
+/// to the axis), q the quadratic at the [`SAMPLE_WAVELENGTHS`] — in the
+/// units of the central difference Δ f_i = f_{i+1} − f_{i−1} that the
+/// lookup's basis ([`hermite_basis`]) scales, so exact tangents and
+/// differences share it.
 /// From [`Fitter::coefficient_gradient`] (exact at the fitted node) and
 /// the node's RGB: r_l = z, r_{l+1} = x z, r_{l+2} = y z; 0 where the
 /// gradient is undefined, limited to ±65504 (f16).

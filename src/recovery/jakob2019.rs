@@ -1337,9 +1337,9 @@ impl Table {
     /// ([`normalised_wavelengths`]) into `out` (the shorter length wins):
     /// [`lookup_f32`](Self::lookup_f32) then [`eval_normalised_f32`] in one
     /// CPU dispatch.  For many texels prefer [`spectra_f32`](Self::spectra_f32):
-    /// a lone lookup whose table lines are not in cache waits one memory
-    /// round trip (≈ 130 ns per RGB at 32 wavelengths here, against ≈ 65 ns
-    /// from L2 or in a batch).
+    /// a lookup whose table lines are not in cache waits on memory (here
+    /// ≈ 130 ns per RGB at 32 wavelengths for back-to-back calls on random
+    /// colours, against ≈ 65 ns from L2 or in a batch, which prefetches).
     #[inline]
     pub fn spectrum_f32(&self, rgb: [f32; 3], t: &[f32], out: &mut [f32]) {
         #[cfg(target_arch = "x86_64")]

@@ -7,8 +7,9 @@
 //! ```
 //!
 //! writes `data/recovery/jakob2019_srgb_{r,g,b}.bin` and their tangents
-//! `…_{r,g,b}_tangents.bin` (resolution 64 by default) and prints the build time and the round-trip ΔE2000 at the
-//! nodes and on a 17³ grid through the new table.
+//! `…_{r,g,b}_tangents.bin` (resolution 64 by default) and prints the
+//! build time and the round-trip ΔE2000 at the nodes and on a 17³ grid
+//! through the new table.
 //!
 //! `-- --bench` times the embedded sRGB table's lookup + evaluation at 32
 //! and 81 wavelengths instead.

@@ -2,7 +2,8 @@
 //! and the f32 per-texel path (`Table::lookup_f32`): the 17³ grid of the
 //! sRGB cube (max, mean) and random in-cube colours, half of them pushed
 //! towards black and saturation (each channel to a random power 1…5; the
-//! generator of tests/jakob2019.rs).  `cargo run --release --example
+//! generator of tests/jakob2019.rs), and colours next to white (each
+//! channel within 0.1 … 1e-5 of 1) and next to grey.  `cargo run --release --example
 //! jakob_accuracy [colours]` (default 200 000).
 use prism::recovery::jakob2019::{Coefficients, Jakob2019};
 
@@ -57,5 +58,41 @@ fn main() {
     }
     println!(
         "{n} random in-cube: f64 max {max:.4} at {worst:?}, {over} above 0.01; f32 max {max32:.4}, {over32} above 0.01"
+    );
+    // Next to white and along the greys, where the table's cells are
+    // smallest and uniform random colours almost never land.
+    for (name, width) in [
+        ("white 1e-1", 0.1),
+        ("white 1e-2", 1e-2),
+        ("white 1e-3", 1e-3),
+        ("white 1e-5", 1e-5),
+    ] {
+        let (mut max, mut worst, mut over) = (0.0f64, [0.0; 3], 0);
+        for _ in 0..n / 10 {
+            let c = [0; 3].map(|_| 1.0 - width * next());
+            let e = j.recover(c).delta_e.max(f32_error(c));
+            if e > max {
+                (max, worst) = (e, c);
+            }
+            over += (e > 0.01) as usize;
+        }
+        println!(
+            "{} within {name} of white: max {max:.4} at {worst:?}, {over} above 0.01",
+            n / 10
+        );
+    }
+    let (mut max, mut worst, mut over) = (0.0f64, [0.0; 3], 0);
+    for _ in 0..n / 10 {
+        let g = next();
+        let c = [g, g * (1.0 - 1e-3 * next()), g * (1.0 - 1e-3 * next())];
+        let e = j.recover(c).delta_e.max(f32_error(c));
+        if e > max {
+            (max, worst) = (e, c);
+        }
+        over += (e > 0.01) as usize;
+    }
+    println!(
+        "{} within 0.1 % of grey: max {max:.4} at {worst:?}, {over} above 0.01",
+        n / 10
     );
 }

@@ -290,6 +290,70 @@ fn round_trip_at_random_inside_the_cube() {
     assert_eq!(over, 0, "{over} of {n} above 0.01");
 }
 
+/// Next to white and along the greys, where uniform random colours almost
+/// never land and the table's cells are smallest: issue 4's ΔE2000 ≤ 0.01
+/// must hold there too.  Before whitish colours were looked up as their
+/// complement the worst within 1e-3 of white was 60 (and 4.8 with the
+/// first table).  Measured, 20 000 colours per band (each channel within
+/// the band of 1): max 5.7e-5 (0.1), 1.8e-4 (1e-2), 4.1e-4 (1e-3), 2.3e-3
+/// (1e-5); within 0.1 % of a grey, 5.7e-4.
+#[test]
+fn round_trip_next_to_white_and_grey() {
+    let j = Jakob2019::srgb();
+    let mut state = 0x1234_5678_9abc_def1u64;
+    let mut next = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for width in [0.1, 1e-2, 1e-3, 1e-5] {
+        let mut max = 0.0f64;
+        for _ in 0..20_000 {
+            let c = [0; 3].map(|_| 1.0 - width * next());
+            max = max.max(j.recover(c).delta_e);
+        }
+        println!("within {width:e} of white: ΔE2000 max {max:.2e}");
+        assert!(max <= 0.01, "within {width} of white: {max}");
+    }
+    let mut max = 0.0f64;
+    for _ in 0..20_000 {
+        let g = next();
+        let c = [g, g * (1.0 - 1e-3 * next()), g * (1.0 - 1e-3 * next())];
+        max = max.max(j.recover(c).delta_e);
+    }
+    println!("within 0.1 % of grey: ΔE2000 max {max:.2e}");
+    assert!(max <= 0.01, "grey {max}");
+}
+
+/// The symmetry the table's complement lookup rests on: S(−q) = 1 − S(q)
+/// and RGB (1, 1, 1) is the perfect reflector, so the negated fit of
+/// 1 − rgb is as good a fit of rgb.  Over 300 random in-cube colours the
+/// two round trips differ by at most 1.6e-10 ΔE2000; bound 1e-6.
+#[test]
+fn complement_fit_negated_fits_the_colour() {
+    let f = Fitter::new(srgb()).unwrap();
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let mut next = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut worst = 0.0f64;
+    for _ in 0..300 {
+        let c = [next(), next(), next()];
+        let complement = f.fit(c.map(|v| 1.0 - v), None);
+        let [a, b, cc] = complement.coefficients.normalised();
+        let negated = Coefficients::from_normalised([-a, -b, -cc]);
+        let direct = f.fit(c, None);
+        let e = f.delta_e(&negated, c);
+        worst = worst.max((e - direct.delta_e).abs());
+    }
+    println!("negated complement fit vs direct fit: {worst:e}");
+    assert!(worst <= 1e-6, "{worst}");
+}
+
 fn bt2020_in_srgb(rgb2020: [f64; 3]) -> [f64; 3] {
     let bt2020 = rgb::colourspace("bt2020").unwrap();
     srgb().xyz_to_rgb(bt2020.rgb_to_xyz(rgb2020))

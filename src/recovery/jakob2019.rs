@@ -1288,11 +1288,16 @@ impl Table {
     /// tangent terms, which each [`Node`] stores (the terms as f16): 8 cache
     /// lines a lookup instead of ~28, 24 FMAs of 8 lanes.
     ///
+    /// Whitish colours (every channel above ½) are looked up as their
+    /// complement 1 − rgb and the coefficients negated (`prepare`:
+    /// the fit's exact complement symmetry), because the table's cells
+    /// collapse into one node at white.
+    ///
     /// Over the 17³ sRGB grid the round-trip ΔE2000 is max 4.0e-4 / mean
-    /// 5.3e-5; over 200 000 random in-cube colours skewed towards dark and
-    /// saturated ones, max 0.0049, and over 2 000 000, max 0.0064 — none
-    /// above issue 4's 0.01 (`cargo run --release --example
-    /// jakob_accuracy`).  (Trilinear on coefficients, pbrt's way, with
+    /// 5.0e-5; over 200 000 random in-cube colours skewed towards dark and
+    /// saturated ones, max 0.0049, and over 2 000 000, max 0.0064; within
+    /// 1e-1 … 1e-5 of white, max 2.3e-3 — none above issue 4's 0.01
+    /// (`cargo run --release --example jakob_accuracy`).  (Trilinear on coefficients, pbrt's way, with
     /// uniform x, y: 0.10 on the grid, 3.1 at random.)
     /// [`Jakob2019::recover`] reports the error and
     /// [`Jakob2019::recover_bounded`] refines by a direct fit.
@@ -1308,10 +1313,9 @@ impl Table {
     #[inline]
     pub fn lookup_normalised(&self, rgb: [f64; 3]) -> [f64; 3] {
         match self.interpolate(rgb.map(|v| v as f32), Kernel::best()) {
-            Interpolated::Black(l) => self.node(l, 0, 0, 0).map(f64::from),
-            Interpolated::Values { u, z } => {
-                let root = (z as f64).sqrt();
-                let q = u.map(|v| v as f64 / root);
+            Interpolated::Fixed(c) => c.map(f64::from),
+            Interpolated::Values { u, root } => {
+                let q = u.map(|v| v as f64 / root as f64);
                 let m = &self.inverse;
                 [0, 1, 2].map(|r| m[r][0] * q[0] + m[r][1] * q[1] + m[r][2] * q[2])
             }
@@ -1379,11 +1383,11 @@ impl Table {
     #[inline]
     unsafe fn coefficients_avx2(&self, prepared: Prepared<'_>) -> [f32; 3] {
         let cell = match prepared {
-            Prepared::Black(l) => return self.node(l, 0, 0, 0),
+            Prepared::Fixed(c) => return c,
             Prepared::Cell(cell) => cell,
         };
         // SAFETY: AVX2, FMA, F16C (caller).
-        let [a, b, c, _] = lanes(unsafe { self.finish_avx2(cell.sum_lanes_avx2(), cell.z) });
+        let [a, b, c, _] = lanes(unsafe { self.finish_avx2(cell.sum_lanes_avx2(), cell.root) });
         [a, b, c]
     }
 
@@ -1393,16 +1397,16 @@ impl Table {
     /// The CPU must support AVX2.
     #[cfg(all(test, target_arch = "x86_64"))]
     #[target_feature(enable = "avx2,fma,f16c")]
-    unsafe fn finish_lanes_avx2(&self, u: [f32; 3], z: f32) -> [f32; 3] {
+    unsafe fn finish_lanes_avx2(&self, u: [f32; 3], root: f32) -> [f32; 3] {
         use std::arch::x86_64::_mm_setr_ps;
         // SAFETY: AVX2 (caller).
         let [a, b, c, _] =
-            lanes(unsafe { self.finish_avx2(_mm_setr_ps(u[0], u[1], u[2], 0.5), z) });
+            lanes(unsafe { self.finish_avx2(_mm_setr_ps(u[0], u[1], u[2], 0.5), root) });
         [a, b, c]
     }
 
     /// [`finish_f32`](Self::finish_f32) in SSE lanes: q √z in lanes
-    /// [u0, u1, u2, ·] and z → the normalised coefficients [a, b, c, ·].
+    /// [u0, u1, u2, ·] and ±√z → the normalised coefficients [a, b, c, ·].
     ///
     /// # Safety
     /// The CPU must support AVX2.
@@ -1412,10 +1416,10 @@ impl Table {
     unsafe fn finish_avx2(
         &self,
         u: std::arch::x86_64::__m128,
-        z: f32,
+        root: f32,
     ) -> std::arch::x86_64::__m128 {
         use std::arch::x86_64::*;
-        let x = _mm_div_ps(u, _mm_set1_ps(z.sqrt()));
+        let x = _mm_div_ps(u, _mm_set1_ps(root));
         // Rows of the inverse Vandermonde matrix times x, as columns.
         let m = &self.inverse_f32;
         let col = |j: usize| _mm_setr_ps(m[0][j], m[1][j], m[2][j], 0.0);
@@ -1481,7 +1485,7 @@ impl Table {
         // lines prefetched before lookup i reads the table, so the table's
         // latency (L3 for random colours) overlaps the work in between.
         const AHEAD: usize = 4;
-        let mut ahead = [Prepared::Black(0); AHEAD];
+        let mut ahead = [Prepared::Fixed([0.0; 3]); AHEAD];
         for (slot, rgb) in ahead.iter_mut().zip(rgbs) {
             *slot = self.prepare_prefetched(*rgb);
         }
@@ -1512,9 +1516,8 @@ impl Table {
     #[inline(always)]
     fn finish_f32(&self, interpolated: Interpolated) -> [f32; 3] {
         match interpolated {
-            Interpolated::Black(l) => self.node(l, 0, 0, 0),
-            Interpolated::Values { u, z } => {
-                let root = z.sqrt();
+            Interpolated::Fixed(c) => c,
+            Interpolated::Values { u, root } => {
                 let q = u.map(|v| v / root);
                 let m = &self.inverse_f32;
                 [0, 1, 2].map(|r| m[r][0] * q[0] + m[r][1] * q[1] + m[r][2] * q[2])
@@ -1529,11 +1532,16 @@ impl Table {
         self.combine(self.prepare(rgb), kernel)
     }
 
-    /// The largest channel, clamped RGB and z = its value: the start of
-    /// both prepares.
-    #[inline(always)]
+    /// [`largest_of`](Self::largest_of) of the clamped RGB (for the tests).
+    #[cfg(test)]
     fn largest(rgb: [f32; 3]) -> (usize, [f32; 3]) {
-        let rgb = rgb.map(unit);
+        Self::largest_of(rgb.map(unit))
+    }
+
+    /// The largest channel of RGB already in [0, 1], and that RGB: the
+    /// start of a lookup.
+    #[inline(always)]
+    fn largest_of(rgb: [f32; 3]) -> (usize, [f32; 3]) {
         let [r, g, b] = rgb;
         // pbrt's choice (r > g ? (r > b ? R : B) : (g > b ? G : B)) without
         // branches, which mispredict on random colours.
@@ -1546,10 +1554,27 @@ impl Table {
     /// channel, the cell and the Hermite basis on each axis.
     #[inline(always)]
     fn prepare(&self, rgb: [f32; 3]) -> Prepared<'_> {
-        let (l, rgb) = Self::largest(rgb);
+        // The fit's complement symmetry: S(−q) = 1 − S(q), and RGB
+        // (1, 1, 1) is the perfect reflector's colour (the round trip's XYZ
+        // scaling), so −n reproduces rgb exactly where n reproduces 1 − rgb.
+        // Next to white the table's cells collapse into one node, whose
+        // limit depends on the direction of approach (ΔE2000 up to 60
+        // within 1e-3 of white); next to black they don't (q √z tends to a
+        // shape indexed by x, y).  So whitish colours (every channel above
+        // ½) are looked up as their complement, and the coefficients
+        // negated (through the sign of the root).
+        // In bits, without branches (which mispredict on random colours and
+        // which selects compile to here): the complement is 1 + (−v), the
+        // sign flipped by `flip` and 1.0 added as `offset`.
+        let rgb = rgb.map(unit);
+        let mirror = (rgb[0] > 0.5) & (rgb[1] > 0.5) & (rgb[2] > 0.5);
+        let mask = 0u32.wrapping_sub(mirror as u32);
+        let (flip, offset) = (mask & 0x8000_0000, f32::from_bits(mask & 0x3f80_0000));
+        let negate = |v: f32| f32::from_bits(v.to_bits() ^ flip);
+        let (l, rgb) = Self::largest_of(rgb.map(|v| negate(v) + offset));
         let z = rgb[l];
         if z <= 1e-10 {
-            return Prepared::Black(l);
+            return Prepared::Fixed(self.node(l, 0, 0, 0).map(negate));
         }
         let (x, y) = (rgb[(l + 1) % 3] / z, rgb[(l + 2) % 3] / z);
         let n = self.resolution;
@@ -1565,7 +1590,7 @@ impl Table {
             base,
             n,
             basis: [bx, by, bz],
-            z,
+            root: negate(z.sqrt()),
         })
     }
 
@@ -1573,7 +1598,7 @@ impl Table {
     #[inline(always)]
     fn combine(&self, prepared: Prepared<'_>, kernel: Kernel) -> Interpolated {
         match prepared {
-            Prepared::Black(l) => Interpolated::Black(l),
+            Prepared::Fixed(c) => Interpolated::Fixed(c),
             Prepared::Cell(cell) => {
                 let u = match kernel {
                     // SAFETY: Kernel::Avx2 is only chosen where the CPU has
@@ -1583,7 +1608,7 @@ impl Table {
                     Kernel::Avx2 => unsafe { cell.sum_avx2() },
                     _ => cell.sum(),
                 };
-                Interpolated::Values { u, z: cell.z }
+                Interpolated::Values { u, root: cell.root }
             }
         }
     }
@@ -1592,7 +1617,9 @@ impl Table {
 /// A lookup up to the table read ([`Table::prepare`]).
 #[derive(Clone, Copy)]
 enum Prepared<'t> {
-    Black(usize),
+    /// Black, or white looked up as its complement (to 1e-10): those
+    /// normalised coefficients.
+    Fixed([f32; 3]),
     Cell(Cell<'t>),
 }
 
@@ -1639,10 +1666,11 @@ impl Kernel {
 }
 
 enum Interpolated {
-    /// RGB = 0 (to 1e-10): the largest channel's black node.
-    Black(usize),
-    /// q √z (q the quadratic at the sample wavelengths), and z.
-    Values { u: [f32; 3], z: f32 },
+    /// Black or white (to 1e-10): the normalised coefficients.
+    Fixed([f32; 3]),
+    /// q √z (q the quadratic at the sample wavelengths), and ±√z: negative
+    /// for a colour looked up as its complement ([`Table::prepare`]).
+    Values { u: [f32; 3], root: f32 },
 }
 
 /// AVX2 + FMA (+ F16C, which every AVX2 CPU has, for the table's f16
@@ -1678,7 +1706,8 @@ struct Cell<'t> {
     n: usize,
     /// [`hermite_basis`] on x, y, z: corner bit a, difference bit d → [2a + d].
     basis: [[f32; 4]; 3],
-    z: f32,
+    /// √z, negative for a complement lookup ([`Table::prepare`]).
+    root: f32,
 }
 
 impl Cell<'_> {
@@ -2322,7 +2351,7 @@ mod tests {
         let rel = |g: f32, w: f32| (g - w).abs() / w.abs().max(f32::MIN_POSITIVE);
         for (rgb, got) in rgbs.iter().zip(batch.chunks_exact(t.len())) {
             if let Prepared::Cell(cell) = table.prepare(*rgb) {
-                let (u, z) = (cell.sum(), cell.z);
+                let (u, root) = (cell.sum(), cell.root);
                 // SAFETY: AVX2 + FMA + F16C checked above.
                 let v = unsafe { cell.sum_avx2() };
                 // Relative to the largest of the three: q √z changes sign.
@@ -2331,9 +2360,9 @@ mod tests {
                     worst_u = worst_u.max((v[q] - u[q]).abs() / scale);
                 }
                 // The same sum through both finishes.
-                let scalar = table.finish_f32(Interpolated::Values { u: v, z });
+                let scalar = table.finish_f32(Interpolated::Values { u: v, root });
                 // SAFETY: as above.
-                let simd = unsafe { table.finish_lanes_avx2(v, z) };
+                let simd = unsafe { table.finish_lanes_avx2(v, root) };
                 assert_eq!(scalar, simd, "{rgb:?}");
             }
             let c = table.lookup_f32_with(*rgb, Kernel::Scalar);

@@ -3,7 +3,8 @@
 //! sRGB cube (max, mean) and random in-cube colours, half of them pushed
 //! towards black and saturation (each channel to a random power 1…5; the
 //! generator of tests/jakob2019.rs), and colours next to white (each
-//! channel within 0.1 … 1e-5 of 1) and next to grey.  `cargo run --release --example
+//! channel within 0.1 … 1e-5 of 1), next to grey, and very dark (the
+//! largest channel 1e-7 … 1e-4, where issue 4's 0.01 is not met).  `cargo run --release --example
 //! jakob_accuracy [colours]` (default 200 000).
 use prism::recovery::jakob2019::{Coefficients, Jakob2019};
 
@@ -94,5 +95,20 @@ fn main() {
     println!(
         "{} within 0.1 % of grey: max {max:.4} at {worst:?}, {over} above 0.01",
         n / 10
+    );
+    // Very dark: the largest channel log-uniform in 1e-7 … 1e-4.
+    let (mut max, mut worst, mut over) = (0.0f64, [0.0; 3], 0);
+    for _ in 0..n / 4 {
+        let z = ((1e-7f64).ln() + ((1e-4f64).ln() - (1e-7f64).ln()) * next()).exp();
+        let c = [next(), next(), next()].map(|v| v * z);
+        let e = j.recover(c).delta_e.max(f32_error(c));
+        if e > max {
+            (max, worst) = (e, c);
+        }
+        over += (e > 0.01) as usize;
+    }
+    println!(
+        "{} very dark (largest channel 1e-7 … 1e-4): max {max:.4} at {worst:?}, {over} above 0.01",
+        n / 4
     );
 }

@@ -326,6 +326,42 @@ fn round_trip_next_to_white_and_grey() {
     assert!(max <= 0.01, "grey {max}");
 }
 
+/// Very dark colours, where issue 4's target is *not* met: the largest
+/// channel log-uniform in 1e-7 … 1e-4 (linear sRGB; below 1/255 of the
+/// 8-bit code 1), the others uniform below it.  A few dark purples (a
+/// channel near 0) miss: measured over these 20 000, max 0.038 and 22 (0.11 %)
+/// above 0.01 (with the table of the previous scheme, R / z and
+/// finite-difference tangents: max 0.006 here but 0.016 on the skewed
+/// random set and 60 next to white).  This guards the measured level
+/// (bound 0.1), and the bounded path reaches 0.01 there by refitting.
+#[test]
+fn round_trip_very_dark() {
+    let j = Jakob2019::srgb();
+    let mut state = 0x9876_5432_1fed_cba9u64;
+    let mut next = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let n = 20_000;
+    let (mut max, mut over, mut max_bounded) = (0.0f64, 0usize, 0.0f64);
+    for _ in 0..n {
+        let z = ((1e-7f64).ln() + ((1e-4f64).ln() - (1e-7f64).ln()) * next()).exp();
+        let c = [next(), next(), next()].map(|v| v * z);
+        let e = j.recover(c).delta_e;
+        max = max.max(e);
+        over += (e > 0.01) as usize;
+        max_bounded = max_bounded.max(j.recover_bounded(c, 0.01).unwrap().delta_e);
+    }
+    println!(
+        "{n} very dark: ΔE2000 max {max:.4}, {over} above 0.01; bounded max {max_bounded:.2e}"
+    );
+    assert!(max < 0.1, "max {max}");
+    assert!(over * 100 < n, "{over} of {n} above 0.01");
+    assert!(max_bounded <= 0.01, "bounded {max_bounded}");
+}
+
 /// The symmetry the table's complement lookup rests on: S(−q) = 1 − S(q)
 /// and RGB (1, 1, 1) is the perfect reflector, so the negated fit of
 /// 1 − rgb is as good a fit of rgb.  Over 300 random in-cube colours the

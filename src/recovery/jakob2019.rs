@@ -938,6 +938,16 @@ struct Interval {
     t1: f32,
 }
 
+/// How far (in units of the cell's corner range) the interpolated q √z may
+/// leave the range of its eight corner values.  Exact tangents let the
+/// cubic follow q √z's curvature, so the limit must not be tight (at 0 the
+/// 17³ grid's worst rises from 4.0e-4 to 1.9e-3), but it must exist: in a
+/// few very dark purple cells (largest channel 1e-7 … 1e-5, one channel
+/// near 0) q √z bends faster than the cubic follows, and there the
+/// unlimited cubic overshot to ΔE2000 31.  With 0.1 the worst there is
+/// 0.076 and nothing else changes.
+const MARGIN: f32 = 0.1;
+
 /// Wavelengths (nm) at which the table holds the quadratic of R = S(q):
 /// its values there ([`Node`]), not its monomial coefficients, because
 /// a t² + b t + c cancels (|a|, |b| ≫ |q| where R is between 0 and 1) and
@@ -1296,8 +1306,10 @@ impl Table {
     /// Over the 17³ sRGB grid the round-trip ΔE2000 is max 4.0e-4 / mean
     /// 5.0e-5; over 200 000 random in-cube colours skewed towards dark and
     /// saturated ones, max 0.0049, and over 2 000 000, max 0.0064; within
-    /// 1e-1 … 1e-5 of white, max 2.3e-3 — none above issue 4's 0.01
-    /// (`cargo run --release --example jakob_accuracy`).  (Trilinear on coefficients, pbrt's way, with
+    /// 1e-1 … 1e-5 of white, max 1.9e-3 — none above issue 4's 0.01.  Not
+    /// met: very dark purples (largest channel 1e-7 … 1e-4, one channel
+    /// near 0), where 0.11 % of such colours miss, by up to 0.13
+    /// ([`MARGIN`]; `cargo run --release --example jakob_accuracy`).  (Trilinear on coefficients, pbrt's way, with
     /// uniform x, y: 0.10 on the grid, 3.1 at random.)
     /// [`Jakob2019::recover`] reports the error and
     /// [`Jakob2019::recover_bounded`] refines by a direct fit.
@@ -1725,11 +1737,12 @@ impl Cell<'_> {
     /// The scalar reference: q √z (q the quadratic at the three sample
     /// wavelengths),
     /// Σ_corners Σ_m bx[2a + dx] · (by[2b + dy] · bz[2c + dz]) · node[q][m].
-    /// Not limited to the corner values: any quadratic gives a
-    /// reflectance in (0, 1), and q √z may well peak inside a cell.
+    /// Limited to the corner values widened by [`MARGIN`] of their range:
+    /// q √z may peak inside a cell, but not run off.
     fn sum(&self) -> [f32; 3] {
         let [bx, by, bz] = self.basis;
         let mut out = [0.0f32; 3];
+        let (mut lo, mut hi) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
         for corner in 0..8 {
             let (a, b, c) = (corner & 1, (corner >> 1) & 1, corner >> 2);
             let node = self.corner(corner);
@@ -1744,8 +1757,15 @@ impl Cell<'_> {
                     *o += w * v;
                 }
             }
+            for q in 0..3 {
+                lo[q] = lo[q].min(node.f[q]);
+                hi[q] = hi[q].max(node.f[q]);
+            }
         }
-        out
+        [0, 1, 2].map(|q| {
+            let m = MARGIN * (hi[q] - lo[q]);
+            out[q].clamp(lo[q] - m, hi[q] + m)
+        })
     }
 
     /// [`sum`](Self::sum) on AVX2 + FMA + F16C, in lanes [u0, u1, u2, ·]:
@@ -1791,6 +1811,7 @@ impl Cell<'_> {
         // (corners with c = 0, 1) halve the FMA dependency chains.
         let mut acc = [[_mm256_setzero_ps(); 3]; 2];
         let mut acc_f = [_mm_setzero_ps(); 2];
+        let (mut lo, mut hi) = (_mm_set1_ps(f32::INFINITY), _mm_set1_ps(f32::NEG_INFINITY));
         for corner in 0..8 {
             let (a, b, c) = (corner & 1, (corner >> 1) & 1, corner >> 2);
             let w = _mm256_mul_ps(x[a], yz[c][b]);
@@ -1803,6 +1824,8 @@ impl Cell<'_> {
             // SAFETY: f is four f32, aligned to 16.
             let f = unsafe { _mm_load_ps(node.f.as_ptr()) };
             acc_f[c] = _mm_fmadd_ps(_mm_broadcastss_ps(_mm256_castps256_ps128(w)), f, acc_f[c]);
+            lo = _mm_min_ps(lo, f);
+            hi = _mm_max_ps(hi, f);
         }
         let acc = [0, 1, 2].map(|q| _mm256_add_ps(acc[0][q], acc[1][q]));
         let acc_f = _mm_add_ps(acc_f[0], acc_f[1]);
@@ -1811,7 +1834,11 @@ impl Cell<'_> {
         let s22 = _mm256_hadd_ps(acc[2], acc[2]);
         let s = _mm256_hadd_ps(s01, s22);
         let s = _mm_add_ps(_mm256_castps256_ps128(s), _mm256_extractf128_ps::<1>(s));
-        _mm_add_ps(s, acc_f)
+        let m = _mm_mul_ps(_mm_set1_ps(MARGIN), _mm_sub_ps(hi, lo));
+        _mm_min_ps(
+            _mm_max_ps(_mm_add_ps(s, acc_f), _mm_sub_ps(lo, m)),
+            _mm_add_ps(hi, m),
+        )
     }
 
     /// [`sum_lanes_avx2`](Self::sum_lanes_avx2) as an array.
@@ -2276,7 +2303,8 @@ mod tests {
     /// The corner form ([`Node`]: f + f16 tangents and differences,
     /// [`Cell::sum`]) is the Hermite interpolant: at the nodes it returns
     /// the node's q √z, and along x between nodes the 1-D Hermite of
-    /// [`hermite_along_x`] — measured worst 1.9e-7 relative to the largest
+    /// [`hermite_along_x`], limited as the lookup limits it ([`MARGIN`]) —
+    /// measured worst 1.9e-7 relative to the largest
     /// |q √z| of the cell (f32 arithmetic; bound 1e-5).
     #[test]
     fn corner_form_is_the_hermite_interpolant() {
@@ -2315,6 +2343,23 @@ mod tests {
             }
             let x_used = (rgb[(l + 1) % 3] / z) as f64;
             let want = hermite_along_x(table, l, k, j, i, x_used);
+            // Limited as the lookup limits it: the 8 corners' range widened
+            // by MARGIN.
+            let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+            for corner in 0..8 {
+                let (a, b, c) = (corner & 1, (corner >> 1) & 1, corner >> 2);
+                let zc = table.scale()[k + c] as f64;
+                let v = at_samples(table.node(l, k + c, j + b, i + a).map(f64::from))
+                    .map(|q| q * zc.sqrt());
+                for q in 0..3 {
+                    lo[q] = lo[q].min(v[q]);
+                    hi[q] = hi[q].max(v[q]);
+                }
+            }
+            let want: [f64; 3] = std::array::from_fn(|q| {
+                let m = MARGIN as f64 * (hi[q] - lo[q]);
+                want[q].clamp(lo[q] - m, hi[q] + m)
+            });
             let got = cell.sum();
             let scale = want.iter().fold(1e-30f64, |m, v| m.max(v.abs()));
             for q in 0..3 {

@@ -1399,7 +1399,8 @@ impl Table {
             Prepared::Cell(cell) => cell,
         };
         // SAFETY: AVX2, FMA, F16C (caller).
-        let [a, b, c, _] = lanes(unsafe { self.finish_avx2(cell.sum_lanes_avx2(), cell.root) });
+        let [a, b, c, _] =
+            lanes(unsafe { self.finish_avx2(cell.limit_avx2(cell.sum_lanes_avx2()), cell.root) });
         [a, b, c]
     }
 
@@ -1811,7 +1812,6 @@ impl Cell<'_> {
         // (corners with c = 0, 1) halve the FMA dependency chains.
         let mut acc = [[_mm256_setzero_ps(); 3]; 2];
         let mut acc_f = [_mm_setzero_ps(); 2];
-        let (mut lo, mut hi) = (_mm_set1_ps(f32::INFINITY), _mm_set1_ps(f32::NEG_INFINITY));
         for corner in 0..8 {
             let (a, b, c) = (corner & 1, (corner >> 1) & 1, corner >> 2);
             let w = _mm256_mul_ps(x[a], yz[c][b]);
@@ -1824,8 +1824,6 @@ impl Cell<'_> {
             // SAFETY: f is four f32, aligned to 16.
             let f = unsafe { _mm_load_ps(node.f.as_ptr()) };
             acc_f[c] = _mm_fmadd_ps(_mm_broadcastss_ps(_mm256_castps256_ps128(w)), f, acc_f[c]);
-            lo = _mm_min_ps(lo, f);
-            hi = _mm_max_ps(hi, f);
         }
         let acc = [0, 1, 2].map(|q| _mm256_add_ps(acc[0][q], acc[1][q]));
         let acc_f = _mm_add_ps(acc_f[0], acc_f[1]);
@@ -1834,14 +1832,31 @@ impl Cell<'_> {
         let s22 = _mm256_hadd_ps(acc[2], acc[2]);
         let s = _mm256_hadd_ps(s01, s22);
         let s = _mm_add_ps(_mm256_castps256_ps128(s), _mm256_extractf128_ps::<1>(s));
-        let m = _mm_mul_ps(_mm_set1_ps(MARGIN), _mm_sub_ps(hi, lo));
-        _mm_min_ps(
-            _mm_max_ps(_mm_add_ps(s, acc_f), _mm_sub_ps(lo, m)),
-            _mm_add_ps(hi, m),
-        )
+        _mm_add_ps(s, acc_f)
     }
 
-    /// [`sum_lanes_avx2`](Self::sum_lanes_avx2) as an array.
+    /// `v` limited to the corners' range widened by [`MARGIN`] (as
+    /// [`sum`](Self::sum) limits it), in lanes.
+    ///
+    /// # Safety
+    /// The CPU must support AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    #[inline]
+    unsafe fn limit_avx2(&self, v: std::arch::x86_64::__m128) -> std::arch::x86_64::__m128 {
+        use std::arch::x86_64::*;
+        // SAFETY: f is four f32, aligned to 16.
+        let f = |corner: usize| unsafe { _mm_load_ps(self.corner(corner).f.as_ptr()) };
+        let (mut lo, mut hi) = (f(0), f(0));
+        for corner in 1..8 {
+            lo = _mm_min_ps(lo, f(corner));
+            hi = _mm_max_ps(hi, f(corner));
+        }
+        let m = _mm_mul_ps(_mm_set1_ps(MARGIN), _mm_sub_ps(hi, lo));
+        _mm_min_ps(_mm_max_ps(v, _mm_sub_ps(lo, m)), _mm_add_ps(hi, m))
+    }
+
+    /// [`sum_lanes_avx2`](Self::sum_lanes_avx2), limited, as an array.
     ///
     /// # Safety
     /// The CPU must support AVX2, FMA and F16C.
@@ -1850,7 +1865,7 @@ impl Cell<'_> {
     #[inline]
     unsafe fn sum_avx2(&self) -> [f32; 3] {
         // SAFETY: AVX2, FMA, F16C (caller).
-        let [u0, u1, u2, _] = lanes(unsafe { self.sum_lanes_avx2() });
+        let [u0, u1, u2, _] = lanes(unsafe { self.limit_avx2(self.sum_lanes_avx2()) });
         [u0, u1, u2]
     }
 }

@@ -1354,8 +1354,8 @@ impl Table {
     /// [`lookup_f32`](Self::lookup_f32) then [`eval_normalised_f32`] in one
     /// CPU dispatch.  For many texels prefer [`spectra_f32`](Self::spectra_f32):
     /// a lookup whose table lines are not in cache waits on memory (here
-    /// ≈ 130 ns per RGB at 32 wavelengths for back-to-back calls on random
-    /// colours, against ≈ 65 ns from L2 or in a batch, which prefetches).
+    /// ≈ 180 ns per RGB at 32 wavelengths for back-to-back calls on random
+    /// colours, against ≈ 80 ns from L2 or in a batch, which prefetches).
     #[inline]
     pub fn spectrum_f32(&self, rgb: [f32; 3], t: &[f32], out: &mut [f32]) {
         #[cfg(target_arch = "x86_64")]

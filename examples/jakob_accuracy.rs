@@ -61,54 +61,36 @@ fn main() {
         "{n} random in-cube: f64 max {max:.4} at {worst:?}, {over} above 0.01; f32 max {max32:.4}, {over32} above 0.01"
     );
     // Next to white and along the greys, where the table's cells are
-    // smallest and uniform random colours almost never land.
-    for (name, width) in [
-        ("white 1e-1", 0.1),
-        ("white 1e-2", 1e-2),
-        ("white 1e-3", 1e-3),
-        ("white 1e-5", 1e-5),
-    ] {
-        let (mut max, mut worst, mut over) = (0.0f64, [0.0; 3], 0);
-        for _ in 0..n / 10 {
-            let c = [0; 3].map(|_| 1.0 - width * next());
-            let e = j.recover(c).delta_e.max(f32_error(c));
-            if e > max {
-                (max, worst) = (e, c);
+    // smallest and uniform random colours almost never land; and very dark
+    // colours (the largest channel log-uniform in 1e-7 … 1e-4).
+    let mut band =
+        |name: &str, count: usize, colour: &mut dyn FnMut(&mut dyn FnMut() -> f64) -> [f64; 3]| {
+            let (mut max, mut worst, mut over) = (0.0f64, [0.0; 3], 0);
+            for _ in 0..count {
+                let c = colour(&mut next);
+                let e = j.recover(c).delta_e.max(f32_error(c));
+                if e > max {
+                    (max, worst) = (e, c);
+                }
+                over += (e > 0.01) as usize;
             }
-            over += (e > 0.01) as usize;
-        }
-        println!(
-            "{} within {name} of white: max {max:.4} at {worst:?}, {over} above 0.01",
-            n / 10
-        );
+            println!("{count} {name}: max {max:.4} at {worst:?}, {over} above 0.01");
+        };
+    for width in [0.1, 1e-2, 1e-3, 1e-5] {
+        band(&format!("within {width:e} of white"), n / 10, &mut |next| {
+            [0; 3].map(|_| 1.0 - width * next())
+        });
     }
-    let (mut max, mut worst, mut over) = (0.0f64, [0.0; 3], 0);
-    for _ in 0..n / 10 {
+    band("within 0.1 % of grey", n / 10, &mut |next| {
         let g = next();
-        let c = [g, g * (1.0 - 1e-3 * next()), g * (1.0 - 1e-3 * next())];
-        let e = j.recover(c).delta_e.max(f32_error(c));
-        if e > max {
-            (max, worst) = (e, c);
-        }
-        over += (e > 0.01) as usize;
-    }
-    println!(
-        "{} within 0.1 % of grey: max {max:.4} at {worst:?}, {over} above 0.01",
-        n / 10
-    );
-    // Very dark: the largest channel log-uniform in 1e-7 … 1e-4.
-    let (mut max, mut worst, mut over) = (0.0f64, [0.0; 3], 0);
-    for _ in 0..n / 4 {
-        let z = ((1e-7f64).ln() + ((1e-4f64).ln() - (1e-7f64).ln()) * next()).exp();
-        let c = [next(), next(), next()].map(|v| v * z);
-        let e = j.recover(c).delta_e.max(f32_error(c));
-        if e > max {
-            (max, worst) = (e, c);
-        }
-        over += (e > 0.01) as usize;
-    }
-    println!(
-        "{} very dark (largest channel 1e-7 … 1e-4): max {max:.4} at {worst:?}, {over} above 0.01",
-        n / 4
+        [g, g * (1.0 - 1e-3 * next()), g * (1.0 - 1e-3 * next())]
+    });
+    band(
+        "very dark (largest channel 1e-7 … 1e-4)",
+        n / 4,
+        &mut |next| {
+            let z = ((1e-7f64).ln() + ((1e-4f64).ln() - (1e-7f64).ln()) * next()).exp();
+            [next(), next(), next()].map(|v| v * z)
+        },
     );
 }

@@ -52,6 +52,17 @@ impl RoundTrip {
     }
 }
 
+/// A reproducible uniform [0, 1) stream (xorshift64) for the random sets.
+fn uniform(seed: u64) -> impl FnMut() -> f64 {
+    let mut state = seed;
+    move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
 fn grid(steps: usize) -> Vec<[f64; 3]> {
     let mut out = Vec::new();
     for r in 0..steps {
@@ -264,13 +275,7 @@ fn round_trip_over_the_srgb_cube_via_the_table() {
 #[test]
 fn round_trip_at_random_inside_the_cube() {
     let j = Jakob2019::srgb();
-    let mut state = 0x9e37_79b9_7f4a_7c15u64;
-    let mut next = || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut next = uniform(0x9e37_79b9_7f4a_7c15u64);
     let n = 200_000;
     let (mut max, mut over, mut worst) = (0.0f64, 0usize, [0.0; 3]);
     for i in 0..n {
@@ -300,13 +305,7 @@ fn round_trip_at_random_inside_the_cube() {
 #[test]
 fn round_trip_next_to_white_and_grey() {
     let j = Jakob2019::srgb();
-    let mut state = 0x1234_5678_9abc_def1u64;
-    let mut next = || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut next = uniform(0x1234_5678_9abc_def1u64);
     for width in [0.1, 1e-2, 1e-3, 1e-5] {
         let mut max = 0.0f64;
         for _ in 0..20_000 {
@@ -337,13 +336,7 @@ fn round_trip_next_to_white_and_grey() {
 #[test]
 fn round_trip_very_dark() {
     let j = Jakob2019::srgb();
-    let mut state = 0x9876_5432_1fed_cba9u64;
-    let mut next = || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut next = uniform(0x9876_5432_1fed_cba9u64);
     let n = 20_000;
     let (mut max, mut over, mut max_bounded) = (0.0f64, 0usize, 0.0f64);
     for _ in 0..n {
@@ -369,13 +362,7 @@ fn round_trip_very_dark() {
 #[test]
 fn complement_fit_negated_fits_the_colour() {
     let f = Fitter::new(srgb()).unwrap();
-    let mut state = 0x2545_f491_4f6c_dd1du64;
-    let mut next = || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut next = uniform(0x2545_f491_4f6c_dd1du64);
     let mut worst = 0.0f64;
     for _ in 0..300 {
         let c = [next(), next(), next()];

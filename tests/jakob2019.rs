@@ -267,7 +267,7 @@ fn round_trip_over_the_srgb_cube_via_the_table() {
 /// Off the grid: random colours inside the cube, half of them pushed towards
 /// black and towards saturation (each channel to a random power 1…5), where
 /// the table is weakest.  Issue 4's target, ΔE2000 ≤ 0.01 everywhere in the
-/// gamut, over 200 000 such colours: measured max 0.0049 (none above 0.01;
+/// gamut, over 200 000 such colours: measured max 0.0044 (none above 0.01;
 /// 2 000 000 with `cargo run --release --example jakob_accuracy 2000000`).
 /// Before the exact tangents, the log-z-denser z nodes and the q √z
 /// interpolation the worst was 0.016, and with the paper's uniform x, y
@@ -325,14 +325,14 @@ fn round_trip_next_to_white_and_grey() {
     assert!(max <= 0.01, "grey {max}");
 }
 
-/// Very dark colours, where issue 4's target is *not* met: the largest
-/// channel log-uniform in 1e-7 … 1e-4 (linear sRGB; below 1/255 of the
-/// 8-bit code 1), the others uniform below it.  A few dark purples (a
-/// channel near 0) miss: measured over these 20 000, max 0.038 and 22 (0.11 %)
-/// above 0.01 (with the table of the previous scheme, R / z and
-/// finite-difference tangents: max 0.006 here but 0.016 on the skewed
-/// random set and 60 next to white).  This guards the measured level
-/// (bound 0.1), and the bounded path reaches 0.01 there by refitting.
+/// Very dark colours: the largest channel log-uniform in 1e-7 … 1e-4
+/// (linear sRGB; below 1/255 of the 8-bit code 1), the others uniform
+/// below it — dark purples with a channel near 0 are the table's hardest
+/// cells.  Issue 4's 0.01 holds: measured max 0.0089 over 500 000 (`cargo
+/// run --release --example jakob_accuracy 2000000`).  Before the tangents
+/// were limited to their secants the worst was 0.13 (and, before the
+/// interpolant was limited to its cell, 31).  The bounded path stays at
+/// ≤ 0.01 too.
 #[test]
 fn round_trip_very_dark() {
     let j = Jakob2019::srgb();
@@ -350,8 +350,8 @@ fn round_trip_very_dark() {
     println!(
         "{n} very dark: ΔE2000 max {max:.4}, {over} above 0.01; bounded max {max_bounded:.2e}"
     );
-    assert!(max < 0.1, "max {max}");
-    assert!(over * 100 < n, "{over} of {n} above 0.01");
+    assert!(max <= 0.01, "max {max}");
+    assert_eq!(over, 0, "{over} of {n} above 0.01");
     assert!(max_bounded <= 0.01, "bounded {max_bounded}");
 }
 

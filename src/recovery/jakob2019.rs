@@ -944,8 +944,8 @@ struct Interval {
 /// 17³ grid's worst rises from 4.0e-4 to 1.9e-3), but it must exist: in a
 /// few very dark purple cells (largest channel 1e-7 … 1e-5, one channel
 /// near 0) q √z bends faster than the cubic follows, and there the
-/// unlimited cubic overshot to ΔE2000 31.  With 0.1 the worst there is
-/// 0.076 and nothing else changes.
+/// unlimited cubic overshot to ΔE2000 31 (0.13 with this limit alone; the
+/// tangent limit in `build_nodes` does the rest).
 const MARGIN: f32 = 0.1;
 
 /// Wavelengths (nm) at which the table holds the quadratic of R = S(q):
@@ -1083,8 +1083,10 @@ impl Table {
             });
         }
         let zs = z_scale(resolution);
-        let nodes =
-            std::array::from_fn(|l| build_nodes(&coefficients[l], &slopes[l], resolution, &zs));
+        let xys = xy_scale(resolution);
+        let nodes = std::array::from_fn(|l| {
+            build_nodes(&coefficients[l], &slopes[l], resolution, &zs, &xys)
+        });
         let inverse = vandermonde_inverse(sample_t());
         let (z_axis, xy_axis) = (
             Axis::new(z_scale(resolution)),
@@ -1305,11 +1307,13 @@ impl Table {
     ///
     /// Over the 17³ sRGB grid the round-trip ΔE2000 is max 4.0e-4 / mean
     /// 5.0e-5; over 200 000 random in-cube colours skewed towards dark and
-    /// saturated ones, max 0.0049, and over 2 000 000, max 0.0064; within
-    /// 1e-1 … 1e-5 of white, max 1.9e-3 — none above issue 4's 0.01.  Not
-    /// met: very dark purples (largest channel 1e-7 … 1e-4, one channel
-    /// near 0), where 0.11 % of such colours miss, by up to 0.13
-    /// ([`MARGIN`]; `cargo run --release --example jakob_accuracy`).  (Trilinear on coefficients, pbrt's way, with
+    /// saturated ones, max 0.0044, and over 2 000 000, max 0.0056; within
+    /// 1e-1 … 1e-5 of white, max 4e-4; with the largest channel in
+    /// 1e-7 … 1e-4 (very dark), max 0.0089 — none above issue 4's 0.01
+    /// (`cargo run --release --example jakob_accuracy 2000000`).  Two
+    /// limits keep the cubic from running off where q √z bends sharply
+    /// (very dark purples): each tangent at most its steeper secant, and
+    /// the value within its cell's corner range widened by [`MARGIN`].  (Trilinear on coefficients, pbrt's way, with
     /// uniform x, y: 0.10 on the grid, 3.1 at random.)
     /// [`Jakob2019::recover`] reports the error and
     /// [`Jakob2019::recover_bounded`] refines by a direct fit.
@@ -1872,7 +1876,13 @@ impl Cell<'_> {
 
 /// The [`Node`]s of one largest channel from its normalised coefficients
 /// and tangents (index `(k · n + j) · n + i`), in f64 and rounded once.
-fn build_nodes(part: &[[f32; 3]], slopes: &[[[f32; 3]; 3]], n: usize, zs: &[f32]) -> Vec<Node> {
+fn build_nodes(
+    part: &[[f32; 3]],
+    slopes: &[[[f32; 3]; 3]],
+    n: usize,
+    zs: &[f32],
+    xys: &[f32],
+) -> Vec<Node> {
     let n2 = n * n;
     // f = q √z, q the quadratic at the sample wavelengths (a linear
     // function of the coefficients n): towards black n grows as 1 / √z
@@ -1889,8 +1899,36 @@ fn build_nodes(part: &[[f32; 3]], slopes: &[[[f32; 3]; 3]], n: usize, zs: &[f32]
         .collect();
     // The tangents rounded to f16 first, so the mixed differences are
     // those of what the node stores.
-    let slope =
-        |idx: usize, axis: usize| slopes[idx][axis].map(|v| half::f16::from_f32(v).to_f64());
+    // Each tangent limited to the steeper of its two secants (a magnitude
+    // limit in the spirit of Fritsch–Carlson, not their monotone one):
+    // exact tangents that run away from the neighbouring nodes (a few very
+    // dark purple cells, where q √z bends sharply) otherwise make the cubic
+    // overshoot.  Measured: it changes the 17³ grid by < 1 % and takes the
+    // very dark set (largest channel 1e-7 … 1e-4) from 0.049 to 0.0067.
+    let slope = |idx: usize, axis: usize| {
+        let raw = slopes[idx][axis].map(|v| half::f16::from_f32(v).to_f64());
+        let i = [idx % n, (idx / n) % n, idx / n2][axis];
+        let stride = [1, n, n2][axis];
+        let v: &[f32] = if axis == 2 { zs } else { xys };
+        let pos = |i: usize| v[i] as f64;
+        let s = pos((i + 1).min(n - 1)) - pos(i.saturating_sub(1));
+        let mut limit = [0.0f64; 3];
+        for (lo, hi) in [(i.saturating_sub(1), i), (i, (i + 1).min(n - 1))] {
+            if hi > lo {
+                let (a, b) = (
+                    f[idx - i * stride + lo * stride],
+                    f[idx - i * stride + hi * stride],
+                );
+                for q in 0..3 {
+                    limit[q] = limit[q].max((b[q] - a[q]).abs() * s / (pos(hi) - pos(lo)));
+                }
+            }
+        }
+        // Rounded to f16 again, so the limited tangent is what the node
+        // and the tangent file hold, and reading that file back gives the
+        // same table (the limit is then idempotent).
+        [0, 1, 2].map(|q| half::f16::from_f64(raw[q].clamp(-limit[q], limit[q])).to_f64())
+    };
     let mut nodes = Vec::with_capacity(part.len());
     huge_pages(&mut nodes);
     (0..part.len())

@@ -1905,7 +1905,7 @@ fn build_nodes(
     // dark purple cells, where q √z bends sharply) otherwise make the cubic
     // overshoot.  Measured: it changes the 17³ grid by < 1 % and takes the
     // very dark set (largest channel 1e-7 … 1e-4) from 0.049 to 0.0067.
-    let slope = |idx: usize, axis: usize| {
+    let limited_slope = |idx: usize, axis: usize| {
         let raw = slopes[idx][axis].map(|v| half::f16::from_f32(v).to_f64());
         let i = [idx % n, (idx / n) % n, idx / n2][axis];
         let stride = [1, n, n2][axis];
@@ -1929,6 +1929,13 @@ fn build_nodes(
         // same table (the limit is then idempotent).
         [0, 1, 2].map(|q| half::f16::from_f64(raw[q].clamp(-limit[q], limit[q])).to_f64())
     };
+    // Once per node and axis: the mixed terms below read each tangent up
+    // to nine times.
+    let limited: Vec<[[f64; 3]; 3]> = (0..part.len())
+        .into_par_iter()
+        .map(|idx| std::array::from_fn(|axis| limited_slope(idx, axis)))
+        .collect();
+    let slope = |idx: usize, axis: usize| limited[idx][axis];
     let mut nodes = Vec::with_capacity(part.len());
     huge_pages(&mut nodes);
     (0..part.len())

@@ -1,6 +1,6 @@
-"""The README's "How fast, how exact" table, measured in one run.
+"""The speed table of docs/performance.md ("Against colour-science and palette"), measured in one run.
 
-    /work/.venv-ref/bin/python benches/readme_numbers.py [--batch 100000] [--rows 100000]
+    .venv-ref/bin/python benches/readme_numbers.py [--batch 100000] [--rows 100000]
 
 Runs, in one session:
 
@@ -13,7 +13,7 @@ Runs, in one session:
 - examples/bench_vs_palette.rs: prism against palette 0.7 on the
   conversions of benches/models.rs (1e6 elements, one thread).
 
-Writes docs/readme_numbers.md (pasted into the README) and prints it.  The
+Writes docs/readme_numbers.md (the table pasted into docs/performance.md) and prints it.  The
 machine is shared and noisy: the figures are from one run; read the ratios.
 """
 

@@ -15,8 +15,13 @@
 //! scenes refer to.
 
 use std::path::Path;
-use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::time::Duration;
+
+mod common;
+use common::{run_limited, temp_dir};
+
+/// A run taking longer than this is killed and counts as a failure.
+const LIMIT: Duration = Duration::from_secs(60);
 
 fn corpus() -> Vec<String> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/bad");
@@ -50,35 +55,6 @@ fn commands(name: &str, out: &Path) -> Vec<Vec<String>> {
     }
 }
 
-/// Run prism with `args` in `dir`, stdin empty, killed after 60 s (exit
-/// `None`); stdout and stderr through files (no pipe to fill).
-fn run(args: &[String], dir: &Path) -> (Option<i32>, String, String) {
-    let capture = tempfile::tempdir().unwrap();
-    let (out, err) = (capture.path().join("out"), capture.path().join("err"));
-    let mut child = Command::new(env!("CARGO_BIN_EXE_prism"))
-        .args(args)
-        .current_dir(dir)
-        .stdin(Stdio::null())
-        .stdout(std::fs::File::create(&out).unwrap())
-        .stderr(std::fs::File::create(&err).unwrap())
-        .spawn()
-        .expect("prism runs");
-    let start = Instant::now();
-    let code = loop {
-        if let Some(status) = child.try_wait().unwrap() {
-            break status.code();
-        }
-        if start.elapsed() > Duration::from_secs(60) {
-            let _ = child.kill();
-            let _ = child.wait();
-            break None;
-        }
-        std::thread::sleep(Duration::from_millis(2));
-    };
-    let read = |p: &Path| String::from_utf8_lossy(&std::fs::read(p).unwrap()).into_owned();
-    (code, read(&out), read(&err))
-}
-
 /// Every corpus file fails cleanly: exit 1 or 2, no stdout, one
 /// `prism: error:` line naming the file, nothing left in the output
 /// directory.
@@ -92,14 +68,14 @@ fn every_bad_input_fails_cleanly() {
             continue;
         }
         let cmds = {
-            let probe = tempfile::tempdir().unwrap();
+            let probe = temp_dir();
             commands(&name, probe.path())
         };
         assert!(!cmds.is_empty(), "{name}: no command for this prefix");
         for i in 0..cmds.len() {
-            let out = tempfile::tempdir().unwrap();
+            let out = temp_dir();
             let args = &commands(&name, out.path())[i];
-            let (code, stdout, stderr) = run(args, Path::new(root));
+            let (code, stdout, stderr) = run_limited(args, Path::new(root), LIMIT);
             runs += 1;
             let lines: Vec<&str> = stderr.trim_end().lines().collect();
             let left: Vec<_> = std::fs::read_dir(out.path())

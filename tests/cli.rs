@@ -3,76 +3,12 @@
 //! Expected numbers come from prism's library, computed here — never from
 //! the CLI's own output.
 
-use std::path::{Path, PathBuf};
-
-use assert_cmd::Command;
 use prism::colorimetry::{Observer, Tristimulus, TristimulusMethod, emissive_xyz_relative};
 use prism::difference::{DeltaE, delta_e};
 use prism::models::{cie_lab, rgb};
-use serde_json::Value;
 
-fn prism() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_prism"))
-}
-
-/// Run, returning (exit code, stdout, stderr).
-fn run(args: &[&str], dir: Option<&Path>, stdin: Option<&str>) -> (i32, String, String) {
-    let mut cmd = prism();
-    cmd.args(args);
-    if let Some(d) = dir {
-        cmd.current_dir(d);
-    }
-    if let Some(s) = stdin {
-        cmd.write_stdin(s);
-    }
-    let out = cmd.output().expect("prism runs");
-    (
-        out.status.code().expect("exited, not killed"),
-        String::from_utf8(out.stdout).expect("UTF-8 stdout"),
-        String::from_utf8(out.stderr).expect("UTF-8 stderr"),
-    )
-}
-
-fn json(stdout: &str) -> Value {
-    serde_json::from_str(stdout).unwrap_or_else(|e| panic!("stdout is JSON ({e}): {stdout}"))
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap_or_else(|| panic!("array: {v}"))
-        .iter()
-        .map(|x| x.as_f64().expect("number"))
-        .collect()
-}
-
-fn close(a: &[f64], b: &[f64], tol: f64) -> bool {
-    a.len() == b.len()
-        && a.iter()
-            .zip(b)
-            .all(|(x, y)| (x - y).abs() <= tol * (1.0 + y.abs()))
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p
-}
-
-/// Asserts a failure: `code`, nothing on stdout, one `prism: error:` line
-/// on stderr containing every `needle`.
-fn fails(args: &[&str], dir: Option<&Path>, code: i32, needles: &[&str]) -> String {
-    let (c, out, err) = run(args, dir, None);
-    assert_eq!(c, code, "exit code of {args:?}; stderr: {err}");
-    assert!(out.is_empty(), "no stdout on failure of {args:?}: {out}");
-    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
-    for n in needles {
-        assert!(
-            err.contains(n),
-            "stderr of {args:?} should name {n:?}: {err}"
-        );
-    }
-    err
-}
+mod common;
+use common::{all_close, assert_all_close, fails, floats, json, run, temp_dir, write_file};
 
 // ---------------------------------------------------------------- basics
 
@@ -133,7 +69,7 @@ fn d65_emission_json_has_every_key_and_y_100() {
     let expected = emissive_xyz_relative(d65, Observer::Cie1931, TristimulusMethod::AstmE308)
         .unwrap()
         .to_array();
-    assert!(close(&xyz, &expected, 1e-12), "{xyz:?} vs {expected:?}");
+    assert_all_close(&xyz, &expected, 1e-12, "XYZ");
     // Lab relative to sRGB's white: near-neutral.
     let lab = floats(&o["Lab"]);
     assert!((lab[0] - 100.0).abs() < 1e-9 && lab[1].abs() < 0.05 && lab[2].abs() < 0.05);
@@ -173,13 +109,13 @@ fn several_named_inputs_and_fields() {
 
 #[test]
 fn absolute_emission_scales_by_683() {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     // 1 W/nm flat over 360–830 nm at 5 nm.
     let mut csv = String::from("wavelength,flat\n");
     for w in (360..=830).step_by(5) {
         csv.push_str(&format!("{w},1\n"));
     }
-    write(dir.path(), "flat.csv", &csv);
+    write_file(dir.path(), "flat.csv", &csv);
     let (c, out, err) = run(
         &[
             "color",
@@ -206,14 +142,14 @@ fn absolute_emission_scales_by_683() {
     )
     .unwrap()
     .y;
-    assert!(close(&[y], &[expected], 1e-12), "{y} vs {expected}");
+    assert_all_close(&[y], &[expected], 1e-12, "absolute Y");
     assert!(y > 683.0 * 100.0, "absolute, not Y = 100: {y}");
 }
 
 /// The ColorChecker as a user's CSV file → the library's Tristimulus XYZ.
 #[test]
 fn reflectance_csv_matches_library_tristimulus() {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let patches = prism::data::colorchecker();
     let mut csv = String::from("wavelength");
     for p in patches {
@@ -228,7 +164,7 @@ fn reflectance_csv_matches_library_tristimulus() {
         }
         csv.push('\n');
     }
-    write(dir.path(), "checker.csv", &csv);
+    write_file(dir.path(), "checker.csv", &csv);
     for (illuminant, observer, method, obs_name, method_name) in [
         (
             "D65",
@@ -276,11 +212,7 @@ fn reflectance_csv_matches_library_tristimulus() {
             assert_eq!(row["name"], p.name.as_str());
             let expected = t.xyz(&p.spectrum).unwrap().to_array();
             let got = floats(&row["XYZ"]);
-            assert!(
-                close(&got, &expected, 1e-9),
-                "{}: {got:?} vs {expected:?}",
-                p.name
-            );
+            assert_all_close(&got, &expected, 1e-9, &p.name);
         }
     }
     // Built-in patches give the same numbers as the file.
@@ -297,17 +229,17 @@ fn reflectance_csv_matches_library_tristimulus() {
     );
     assert_eq!(c, 0, "{err}");
     let got = floats(&json(&out)[0]["XYZ"]);
-    assert!(close(&got, &[10.97086, 9.70279, 6.05563], 1e-5), "{got:?}");
+    assert_all_close(&got, &[10.97086, 9.70279, 6.05563], 1e-5, "XYZ");
 }
 
 #[test]
 fn reflectance_perfect_white_is_y_100_and_lab_100() {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let mut csv = String::from("wavelength,white\n");
     for w in (380..=780).step_by(10) {
         csv.push_str(&format!("{w},1.0\n"));
     }
-    write(dir.path(), "white.csv", &csv);
+    write_file(dir.path(), "white.csv", &csv);
     let (c, out, err) = run(
         &[
             "color",
@@ -327,12 +259,12 @@ fn reflectance_perfect_white_is_y_100_and_lab_100() {
     assert!((xyz[1] - 100.0).abs() < 1e-9, "{xyz:?}");
     let lab = floats(&o["Lab"]);
     assert!(
-        close(&lab, &[100.0, 0.0, 0.0], 1e-9),
+        all_close(&lab, &[100.0, 0.0, 0.0], 1e-9),
         "Lab against the illuminant's white: {lab:?}"
     );
     // Adapted (CAT02) to sRGB's D65 white: white RGB.
     let rgb = floats(&o["RGB"]);
-    assert!(close(&rgb, &[1.0, 1.0, 1.0], 1e-3), "{rgb:?}");
+    assert_all_close(&rgb, &[1.0, 1.0, 1.0], 1e-3, "RGB");
     assert_eq!(o["hex"], "#ffffff");
     // Without adaptation, the perfect reflector under A is orange in sRGB.
     let (_, out, _) = run(
@@ -356,14 +288,14 @@ fn reflectance_perfect_white_is_y_100_and_lab_100() {
 
 #[test]
 fn json_input_and_stdin_and_csv_output() {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let d65 = prism::data::illuminant("D65").unwrap();
     let spectrum = serde_json::json!({
         "name": "my d65",
         "wavelengths": d65.wavelengths(),
         "values": d65.values(),
     });
-    write(dir.path(), "d65.json", &spectrum.to_string());
+    write_file(dir.path(), "d65.json", &spectrum.to_string());
     let (c, out, err) = run(
         &["color", "d65.json", "--format", "json"],
         Some(dir.path()),
@@ -412,7 +344,7 @@ fn table_output_is_readable() {
 
 #[test]
 fn output_file_is_written_atomically() {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let (c, out, err) = run(&["color", "D65", "-o", "out.json"], Some(dir.path()), None);
     assert_eq!(c, 0, "{err}");
     assert!(out.is_empty());
@@ -444,8 +376,8 @@ fn convert_srgb_red_to_lab_matches_library() {
         );
         assert_eq!(c, 0, "{err}");
         let o = &json(&out)[0];
-        assert!(close(&floats(&o["Lab"]), &lab, 1e-12), "{o}");
-        assert!(close(&floats(&o["XYZ"]), &xyz, 1e-12), "{o}");
+        assert!(all_close(&floats(&o["Lab"]), &lab, 1e-12), "{o}");
+        assert!(all_close(&floats(&o["XYZ"]), &xyz, 1e-12), "{o}");
         assert_eq!(o["hex"], "#ff0000");
     }
     // And back, with a negative component, several values, CSV.
@@ -470,7 +402,7 @@ fn convert_srgb_red_to_lab_matches_library() {
     assert_eq!(lines.len(), 3);
     let got: Vec<f64> = lines[1].split(',').map(|x| x.parse().unwrap()).collect();
     let expected = srgb.xyz_to_rgb(cie_lab::lab_to_xyz([50.0, -20.0, 10.0], srgb.white_xyz()));
-    assert!(close(&got, &expected, 1e-12), "{got:?} vs {expected:?}");
+    assert_all_close(&got, &expected, 1e-12, "RGB");
 }
 
 #[test]
@@ -485,7 +417,7 @@ fn convert_reads_stdin_lines() {
     assert_eq!(c, 0, "{err}");
     let v = json(&out);
     assert_eq!(v.as_array().unwrap().len(), 2);
-    assert!(close(&floats(&v[1]["sRGB"]), &[0.0, 0.0, 0.0], 1e-12));
+    assert_all_close(&floats(&v[1]["sRGB"]), &[0.0, 0.0, 0.0], 1e-12, "sRGB");
     let (c, out, err) = run(
         &["convert", "--from", "srgb", "--to", "hex"],
         None,
@@ -547,7 +479,7 @@ fn delta_e_matches_library() {
         assert_eq!(c, 0, "{err}");
         let got: f64 = out.trim().parse().unwrap();
         assert!(
-            close(&[got], &[delta_e(a, b, method)], 1e-14),
+            all_close(&[got], &[delta_e(a, b, method)], 1e-14),
             "{name}: {got}"
         );
     }
@@ -690,9 +622,9 @@ const BAD_FILES: &[(&str, &str, &[&str])] = &[
 
 #[test]
 fn every_bad_file_fails_with_file_line_and_value() {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     for (name, text, needles) in BAD_FILES {
-        write(dir.path(), name, text);
+        write_file(dir.path(), name, text);
         let mut all = vec![*name];
         all.extend_from_slice(needles);
         fails(
@@ -733,12 +665,12 @@ fn bad_data_on_stdin_names_stdin() {
 
 #[test]
 fn astm_e308_on_2nm_data_names_integration() {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let mut csv = String::from("wavelength,two\n");
     for w in (380..=780).step_by(2) {
         csv.push_str(&format!("{w},0.5\n"));
     }
-    write(dir.path(), "two.csv", &csv);
+    write_file(dir.path(), "two.csv", &csv);
     fails(
         &["color", "two.csv", "--reflectance"],
         Some(dir.path()),
@@ -770,7 +702,7 @@ fn astm_e308_on_2nm_data_names_integration() {
     )
     .unwrap();
     let expected = t.xyz(&sd).unwrap().to_array();
-    assert!(close(&floats(&json(&out)[0]["XYZ"]), &expected, 1e-9));
+    assert_all_close(&floats(&json(&out)[0]["XYZ"]), &expected, 1e-9, "XYZ");
 }
 
 #[test]
@@ -830,7 +762,7 @@ fn unknown_names_are_usage_errors() {
 
 #[test]
 fn missing_file_and_directory() {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     std::fs::create_dir(dir.path().join("spectra")).unwrap();
     fails(
         &["color", "missing.csv"],
@@ -854,7 +786,7 @@ fn missing_file_and_directory() {
 
 #[test]
 fn unwritable_output_fails_and_never_clobbers() {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     std::fs::create_dir(dir.path().join("sub")).unwrap();
     fails(
         &["color", "D65", "-o", "no/such/dir/out.json"],
@@ -869,8 +801,8 @@ fn unwritable_output_fails_and_never_clobbers() {
         &["'sub'", "directory"],
     );
     // A failing run leaves an existing output file as it was, and no temporary file.
-    write(dir.path(), "bad.csv", "wavelength,a\n400,1\n410,x\n");
-    write(dir.path(), "out.json", "precious\n");
+    write_file(dir.path(), "bad.csv", "wavelength,a\n400,1\n410,x\n");
+    write_file(dir.path(), "out.json", "precious\n");
     fails(
         &["color", "D65", "bad.csv", "-o", "out.json"],
         Some(dir.path()),

@@ -5,46 +5,24 @@
 
 use std::path::{Path, PathBuf};
 
-use assert_cmd::Command;
 use prism::adaptation::ChromaticAdaptationTransform;
 use prism::colorimetry::{Observer, Tristimulus, TristimulusMethod};
 use prism::models::{cie_xyy, rgb};
 use prism::recovery::{Method, RoundTrip, upsample};
 use prism::spectra::{SampledSpectrum, SpectralShape, read_csv_str};
-use serde_json::Value;
 
-/// Run, returning (exit code, stdout, stderr).
+mod common;
+use common::{floats, json, temp_dir};
+
+/// `prism args…` in `dir`, stdin empty: (exit code, stdout, stderr).
 fn run(args: &[&str], dir: &Path) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_prism"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("prism runs");
-    (
-        out.status.code().expect("exited, not killed"),
-        String::from_utf8(out.stdout).expect("UTF-8 stdout"),
-        String::from_utf8(out.stderr).expect("UTF-8 stderr"),
-    )
+    common::run(args, Some(dir), None)
 }
 
-/// Run expecting failure with `code`, one stderr line holding every needle.
+/// `prism args…` in `dir` must fail with `code`, one stderr line holding
+/// every needle.
 fn fails(args: &[&str], dir: &Path, code: i32, needles: &[&str]) -> String {
-    let (c, out, err) = run(args, dir);
-    assert_eq!(c, code, "{args:?}: exit {c}, stderr: {err}");
-    assert!(out.is_empty(), "{args:?}: stdout should be empty: {out}");
-    assert_eq!(
-        err.trim_end().lines().count(),
-        1,
-        "{args:?}: one line: {err}"
-    );
-    for n in needles {
-        assert!(err.contains(n), "{args:?}: stderr lacks {n:?}: {err}");
-    }
-    err
-}
-
-fn tmp() -> tempfile::TempDir {
-    tempfile::tempdir().unwrap()
+    common::fails(args, Some(dir), code, needles)
 }
 
 fn files_in(dir: &Path) -> Vec<PathBuf> {
@@ -54,14 +32,6 @@ fn files_in(dir: &Path) -> Vec<PathBuf> {
         .collect();
     v.sort();
     v
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap_or_else(|| panic!("array: {v}"))
-        .iter()
-        .map(|x| x.as_f64().expect("number"))
-        .collect()
 }
 
 fn srgb() -> &'static rgb::RgbColourspace {
@@ -117,7 +87,7 @@ fn upsample_csv(dir: &Path, method: &str, name: &str) -> (Vec<SampledSpectrum>, 
 
 #[test]
 fn upsample_csv_is_the_library_spectrum_and_reads_back_through_color() {
-    let d = tmp();
+    let d = temp_dir();
     for method in ["jakob2019", "mallett2019", "smits1999"] {
         let name = format!("{method}.csv");
         let (spectra, err) = upsample_csv(d.path(), method, &name);
@@ -168,7 +138,7 @@ fn upsample_csv_is_the_library_spectrum_and_reads_back_through_color() {
             d.path(),
         );
         assert_eq!(c, 0, "{err}");
-        let v: Value = serde_json::from_str(&out).unwrap();
+        let v = json(&out);
         let objects = v.as_array().unwrap();
         assert_eq!(objects.len(), RGBS.len());
         for ((o, sd), (arg, given)) in objects.iter().zip(&spectra).zip(RGBS) {
@@ -192,7 +162,7 @@ fn upsample_csv_is_the_library_spectrum_and_reads_back_through_color() {
 
 #[test]
 fn mallett_round_trip_is_exact() {
-    let d = tmp();
+    let d = temp_dir();
     let (spectra, _) = upsample_csv(d.path(), "mallett2019", "m.csv");
     // In the library's own (the paper's) pipeline: exact.
     for (sd, (arg, given)) in spectra.iter().zip(RGBS) {
@@ -221,7 +191,7 @@ fn mallett_round_trip_is_exact() {
         d.path(),
     );
     assert_eq!(c, 0, "{err}");
-    let v: Value = serde_json::from_str(&out).unwrap();
+    let v = json(&out);
     for (o, (arg, given)) in v.as_array().unwrap().iter().zip(RGBS) {
         let got = srgb()
             .transfer()
@@ -238,7 +208,7 @@ fn mallett_round_trip_is_exact() {
 
 #[test]
 fn upsample_json_holds_spectrum_and_delta_e() {
-    let d = tmp();
+    let d = temp_dir();
     let (c, out, err) = run(
         &[
             "upsample",
@@ -253,7 +223,7 @@ fn upsample_json_holds_spectrum_and_delta_e() {
     );
     assert_eq!(c, 0, "{err}");
     assert!(err.is_empty(), "JSON: ΔE inside, nothing on stderr: {err}");
-    let v: Value = serde_json::from_str(&out).unwrap();
+    let v = json(&out);
     let objects = v.as_array().unwrap();
     assert_eq!(objects.len(), 2);
     let grid = SpectralShape::new(400.0, 700.0, 10.0).unwrap();
@@ -273,14 +243,14 @@ fn upsample_json_holds_spectrum_and_delta_e() {
         d.path(),
     );
     assert_eq!(c, 0);
-    let v: Value = serde_json::from_str(&out).unwrap();
+    let v = json(&out);
     let lib = upsample([0.2, 0.4, 0.6], Method::Jakob2019, shape()).unwrap();
     assert_eq!(floats(&v[0]["values"]), lib.spectrum.values());
 }
 
 #[test]
 fn max_delta_e_miss_is_an_error_naming_the_rgb() {
-    let d = tmp();
+    let d = temp_dir();
     // Smits misses 0.2,0.4,0.6 by ΔE ≈ 1.25.
     let lib = upsample(
         srgb().transfer().decode3([0.2, 0.4, 0.6]),
@@ -328,7 +298,7 @@ fn max_delta_e_miss_is_an_error_naming_the_rgb() {
 
 #[test]
 fn upsample_usage_errors() {
-    let d = tmp();
+    let d = temp_dir();
     fails(
         &["upsample", "0.2,0.4,0.6", "--colourspace", "display-p3"],
         d.path(),
@@ -373,7 +343,7 @@ const PNG_SIGNATURE: [u8; 8] = [0x89, b'P', b'N', b'G', 0x0d, 0x0a, 0x1a, 0x0a];
 
 #[test]
 fn plot_writes_a_png() {
-    let d = tmp();
+    let d = temp_dir();
     let (c, out, err) = run(&["plot", "D65", "A", "FL11", "-o", "p.png"], d.path());
     assert_eq!(c, 0, "{err}");
     assert!(out.is_empty() && err.is_empty(), "{out}{err}");
@@ -391,7 +361,7 @@ fn plot_writes_a_png() {
 
 #[test]
 fn plot_writes_an_svg_of_files_and_names() {
-    let d = tmp();
+    let d = temp_dir();
     std::fs::write(
         d.path().join("two.csv"),
         "wavelength,flat,ramp\n400,0.5,0.1\n500,0.5,0.4\n600,0.5,0.7\n700,0.5,0.9\n",
@@ -423,7 +393,7 @@ fn plot_writes_an_svg_of_files_and_names() {
 
 #[test]
 fn plot_bad_inputs_name_the_file_and_leave_nothing() {
-    let d = tmp();
+    let d = temp_dir();
     std::fs::write(d.path().join("bad.csv"), "wavelength,x\n400,0.5\n500,abc\n").unwrap();
     std::fs::write(d.path().join("keep.png"), b"old").unwrap();
     fails(
@@ -459,7 +429,7 @@ fn plot_bad_inputs_name_the_file_and_leave_nothing() {
 /// chart's tick search never returned; now an error naming the value.
 #[test]
 fn plot_values_too_large_to_plot_are_an_error() {
-    let d = tmp();
+    let d = temp_dir();
     let text = "wavelength,x\n400,1.7e308\n500,1.7e308\n600,1.7e308\n";
     std::fs::write(d.path().join("huge.csv"), text).unwrap();
     fails(
@@ -473,7 +443,7 @@ fn plot_values_too_large_to_plot_are_an_error() {
 
 #[test]
 fn plot_unwritable_output_fails_and_leaves_nothing() {
-    let d = tmp();
+    let d = temp_dir();
     for out in ["no/such/dir/p.png", "no/such/dir/p.svg"] {
         fails(&["plot", "D65", "-o", out], d.path(), 1, &[out]);
     }

@@ -3,9 +3,8 @@
 //! Expected numbers come from `prism color` on the column layout and from the
 //! library's `Tristimulus` — never from `--rows` itself.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-use assert_cmd::Command;
 use prism::colorimetry::{Observer, Tristimulus, TristimulusMethod, emissive_xyz_relative};
 use prism::spectra::SampledSpectrum;
 use serde_json::Value;
@@ -13,28 +12,16 @@ use serde_json::Value;
 /// More than one chunk (4096 rows) and above the progress-bar threshold.
 const MANY: usize = 10_050;
 
+mod common;
+use common::{close, temp_dir, write_file};
+
+/// Numbers that went through text and back agree to this (relative, see
+/// `common::close`).
+const ROUNDING: f64 = 1e-9;
+
+/// `prism args…` with `stdin` (else empty): (exit code, stdout, stderr).
 fn run(args: &[&str], stdin: Option<&str>) -> (i32, String, String) {
-    let mut cmd = Command::new(env!("CARGO_BIN_EXE_prism"));
-    cmd.args(args);
-    if let Some(s) = stdin {
-        cmd.write_stdin(s);
-    }
-    let out = cmd.output().expect("prism runs");
-    (
-        out.status.code().expect("exited, not killed"),
-        String::from_utf8(out.stdout).expect("UTF-8 stdout"),
-        String::from_utf8(out.stderr).expect("UTF-8 stderr"),
-    )
-}
-
-fn tmp() -> tempfile::TempDir {
-    tempfile::tempdir().unwrap()
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p
+    common::run(args, None, stdin)
 }
 
 fn s(p: &Path) -> &str {
@@ -105,22 +92,17 @@ fn columns_csv(n: usize) -> String {
     out
 }
 
+/// Stdout as the JSON array it must be.
 fn json(stdout: &str) -> Vec<Value> {
-    serde_json::from_str::<Value>(stdout)
-        .unwrap_or_else(|e| panic!("stdout is JSON ({e}): {stdout}"))
-        .as_array()
-        .expect("an array")
-        .clone()
-}
-
-fn close(a: f64, b: f64) -> bool {
-    (a - b).abs() <= 1e-9 * (1.0 + b.abs())
+    common::json(stdout).as_array().expect("an array").clone()
 }
 
 /// Two JSON values equal but for rounding in numbers.
 fn same(a: &Value, b: &Value) -> bool {
     match (a, b) {
-        (Value::Number(x), Value::Number(y)) => close(x.as_f64().unwrap(), y.as_f64().unwrap()),
+        (Value::Number(x), Value::Number(y)) => {
+            close(x.as_f64().unwrap(), y.as_f64().unwrap(), ROUNDING)
+        }
         (Value::Array(x), Value::Array(y)) => {
             x.len() == y.len() && x.iter().zip(y).all(|(p, q)| same(p, q))
         }
@@ -138,9 +120,9 @@ fn xyz_of(v: &Value) -> [f64; 3] {
 
 #[test]
 fn rows_equal_the_column_layout_for_every_field() {
-    let dir = tmp();
-    let rows = write(dir.path(), "rows.csv", &rows_csv(6, true, ","));
-    let cols = write(dir.path(), "cols.csv", &columns_csv(6));
+    let dir = temp_dir();
+    let rows = write_file(dir.path(), "rows.csv", &rows_csv(6, true, ","));
+    let cols = write_file(dir.path(), "cols.csv", &columns_csv(6));
     for extra in [
         &["--reflectance"][..],
         &["--reflectance", "--illuminant", "A", "--observer", "1964"],
@@ -173,8 +155,8 @@ fn rows_equal_the_column_layout_for_every_field() {
 
 #[test]
 fn rows_equal_the_library() {
-    let dir = tmp();
-    let rows = write(dir.path(), "r.csv", &rows_csv(4, true, ","));
+    let dir = temp_dir();
+    let rows = write_file(dir.path(), "r.csv", &rows_csv(4, true, ","));
     let d65 = prism::data::illuminant("D65").unwrap();
     let t = Tristimulus::new(Observer::Cie1931, Some(d65), TristimulusMethod::AstmE308).unwrap();
     let (code, out, err) = run(&["color", "--rows", s(&rows), "--reflectance"], None);
@@ -185,7 +167,10 @@ fn rows_equal_the_library() {
         let want = t.xyz(&sd).unwrap().to_array();
         assert_eq!(g["name"], format!("s{k}"));
         assert!(
-            xyz_of(g).iter().zip(&want).all(|(a, b)| close(*a, *b)),
+            xyz_of(g)
+                .iter()
+                .zip(&want)
+                .all(|(a, b)| close(*a, *b, ROUNDING)),
             "{g} vs {want:?}"
         );
     }
@@ -197,14 +182,19 @@ fn rows_equal_the_library() {
         let want = emissive_xyz_relative(&sd, Observer::Cie1931, TristimulusMethod::AstmE308)
             .unwrap()
             .to_array();
-        assert!(xyz_of(g).iter().zip(&want).all(|(a, b)| close(*a, *b)));
+        assert!(
+            xyz_of(g)
+                .iter()
+                .zip(&want)
+                .all(|(a, b)| close(*a, *b, ROUNDING))
+        );
     }
 }
 
 #[test]
 fn order_is_preserved_over_many_chunks_and_stderr_stays_quiet() {
-    let dir = tmp();
-    let rows = write(dir.path(), "big.csv", &rows_csv(MANY, false, ","));
+    let dir = temp_dir();
+    let rows = write_file(dir.path(), "big.csv", &rows_csv(MANY, false, ","));
     let out_path = dir.path().join("out.csv");
     let (code, out, err) = run(
         &[
@@ -243,7 +233,10 @@ fn order_is_preserved_over_many_chunks_and_stderr_stays_quiet() {
             let sd = SampledSpectrum::new(wavelengths(), spectrum(k)).unwrap();
             let want = t.xyz(&sd).unwrap().to_array();
             for i in 0..3 {
-                assert!(close(c[1 + i].parse().unwrap(), want[i]), "row {k}: {line}");
+                assert!(
+                    close(c[1 + i].parse().unwrap(), want[i], ROUNDING),
+                    "row {k}: {line}"
+                );
             }
         }
     }
@@ -251,8 +244,8 @@ fn order_is_preserved_over_many_chunks_and_stderr_stays_quiet() {
 
 #[test]
 fn json_streams_as_one_array_over_chunks() {
-    let dir = tmp();
-    let rows = write(dir.path(), "j.csv", &rows_csv(5000, true, ","));
+    let dir = temp_dir();
+    let rows = write_file(dir.path(), "j.csv", &rows_csv(5000, true, ","));
     let (code, out, err) = run(&["color", "--rows", s(&rows), "--to", "hex"], None);
     assert_eq!(code, 0, "{err}");
     let v = json(&out);
@@ -263,10 +256,10 @@ fn json_streams_as_one_array_over_chunks() {
 
 #[test]
 fn name_column_and_delimiters_are_optional() {
-    let dir = tmp();
-    let named = write(dir.path(), "n.csv", &rows_csv(3, true, ","));
-    let bare = write(dir.path(), "b.csv", &rows_csv(3, false, ";"));
-    let tabs = write(dir.path(), "t.tsv", &rows_csv(3, true, "\t"));
+    let dir = temp_dir();
+    let named = write_file(dir.path(), "n.csv", &rows_csv(3, true, ","));
+    let bare = write_file(dir.path(), "b.csv", &rows_csv(3, false, ";"));
+    let tabs = write_file(dir.path(), "t.tsv", &rows_csv(3, true, "\t"));
     let get = |p: &Path| {
         let (code, out, err) = run(&["color", "--rows", s(p), "--reflectance"], None);
         assert_eq!(code, 0, "{err}");
@@ -311,8 +304,8 @@ fn good_row(k: usize) -> String {
 /// Run on `text` with `-o`: exit 1, each `needle` in the one-line message,
 /// and no output file.
 fn fails(text: &str, needles: &[&str]) {
-    let dir = tmp();
-    let p = write(dir.path(), "bad.csv", text);
+    let dir = temp_dir();
+    let p = write_file(dir.path(), "bad.csv", text);
     let out = dir.path().join("out.json");
     let (code, stdout, err) = run(
         &["color", "--rows", s(&p), "--reflectance", "-o", s(&out)],
@@ -397,7 +390,7 @@ fn empty_inputs_fail() {
 
 #[test]
 fn missing_file_directory_and_usage() {
-    let dir = tmp();
+    let dir = temp_dir();
     let missing = dir.path().join("nope.csv");
     let (code, _, err) = run(&["color", "--rows", s(&missing)], None);
     assert_eq!(code, 1);
@@ -417,8 +410,8 @@ fn emission_rows_without_light_fail() {
     let w: Vec<String> = wavelengths().iter().map(|w| w.to_string()).collect();
     let zeros = vec!["0"; 81].join(",");
     let text = format!("{}\n{zeros}\n", w.join(","));
-    let dir = tmp();
-    let p = write(dir.path(), "dark.csv", &text);
+    let dir = temp_dir();
+    let p = write_file(dir.path(), "dark.csv", &text);
     let (code, _, err) = run(&["color", "--rows", s(&p)], None);
     assert_eq!(code, 1);
     assert!(err.contains(&format!("{}:2:", s(&p))), "{err}");

@@ -17,20 +17,12 @@ use prism::temperature::cie_d;
 use serde_json::Value;
 use std::sync::OnceLock;
 
+mod common;
+use common::{floats, json};
+
 fn reference() -> &'static Value {
     static CELL: OnceLock<Value> = OnceLock::new();
-    CELL.get_or_init(|| {
-        let text = include_str!("reference/colour_xyz.json");
-        serde_json::from_str(text).expect("reference JSON parses")
-    })
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .expect("array")
-        .iter()
-        .map(|x| x.as_f64().expect("number"))
-        .collect()
+    CELL.get_or_init(|| json(include_str!("reference/colour_xyz.json")))
 }
 
 fn shape(v: &Value) -> SpectralShape {

@@ -20,6 +20,9 @@ use prism::difference::{
 use proptest::prelude::*;
 use serde_json::Value;
 
+mod common;
+use common::json;
+
 // ---------------------------------------------------------------------------
 // Reference data
 // ---------------------------------------------------------------------------
@@ -54,10 +57,7 @@ fn lab(v: &Value) -> [f64; 3] {
 
 fn document() -> &'static Value {
     static DOC: OnceLock<Value> = OnceLock::new();
-    DOC.get_or_init(|| {
-        serde_json::from_str(include_str!("reference/colour_difference.json"))
-            .expect("colour_difference.json parses")
-    })
+    DOC.get_or_init(|| json(include_str!("reference/colour_difference.json")))
 }
 
 fn formulas() -> Vec<String> {

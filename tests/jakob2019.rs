@@ -14,6 +14,9 @@ use prism::recovery::jakob2019::{
 use prism::spectra::{SampledSpectrum, SpectralShape};
 use proptest::prelude::*;
 
+mod common;
+use common::Rng;
+
 fn srgb() -> &'static RgbColourspace {
     rgb::colourspace("srgb").unwrap()
 }
@@ -49,17 +52,6 @@ impl RoundTrip {
         let lab = xyz_to_lab(xyz, self.white_spectral);
         let target = xyz_to_lab(srgb().rgb_to_xyz(rgb), self.white_target);
         delta_e_cie2000(target, lab, ParametricFactors::REFERENCE)
-    }
-}
-
-/// A reproducible uniform [0, 1) stream (xorshift64) for the random sets.
-fn uniform(seed: u64) -> impl FnMut() -> f64 {
-    let mut state = seed;
-    move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
     }
 }
 
@@ -275,12 +267,12 @@ fn round_trip_over_the_srgb_cube_via_the_table() {
 #[test]
 fn round_trip_at_random_inside_the_cube() {
     let j = Jakob2019::srgb();
-    let mut next = uniform(0x9e37_79b9_7f4a_7c15u64);
+    let mut rng = Rng::xorshift64(0x9e37_79b9_7f4a_7c15);
     let n = 200_000;
     let (mut max, mut over, mut worst) = (0.0f64, 0usize, [0.0; 3]);
     for i in 0..n {
-        let c = [next(), next(), next()];
-        let p = if i % 2 == 0 { 1.0 } else { 1.0 + 4.0 * next() };
+        let c = rng.uniform3();
+        let p = if i % 2 == 0 { 1.0 } else { rng.range(1.0, 5.0) };
         let c = c.map(|v| v.powf(p));
         let e = j.recover(c).delta_e;
         assert!(e.is_finite(), "{c:?}");
@@ -305,11 +297,11 @@ fn round_trip_at_random_inside_the_cube() {
 #[test]
 fn round_trip_next_to_white_and_grey() {
     let j = Jakob2019::srgb();
-    let mut next = uniform(0x1234_5678_9abc_def1u64);
+    let mut rng = Rng::xorshift64(0x1234_5678_9abc_def1);
     for width in [0.1, 1e-2, 1e-3, 1e-5] {
         let mut max = 0.0f64;
         for _ in 0..20_000 {
-            let c = [0; 3].map(|_| 1.0 - width * next());
+            let c = [0; 3].map(|_| 1.0 - width * rng.uniform());
             max = max.max(j.recover(c).delta_e);
         }
         println!("within {width:e} of white: ΔE2000 max {max:.2e}");
@@ -317,8 +309,12 @@ fn round_trip_next_to_white_and_grey() {
     }
     let mut max = 0.0f64;
     for _ in 0..20_000 {
-        let g = next();
-        let c = [g, g * (1.0 - 1e-3 * next()), g * (1.0 - 1e-3 * next())];
+        let g = rng.uniform();
+        let c = [
+            g,
+            g * (1.0 - 1e-3 * rng.uniform()),
+            g * (1.0 - 1e-3 * rng.uniform()),
+        ];
         max = max.max(j.recover(c).delta_e);
     }
     println!("within 0.1 % of grey: ΔE2000 max {max:.2e}");
@@ -336,12 +332,12 @@ fn round_trip_next_to_white_and_grey() {
 #[test]
 fn round_trip_very_dark() {
     let j = Jakob2019::srgb();
-    let mut next = uniform(0x9876_5432_1fed_cba9u64);
+    let mut rng = Rng::xorshift64(0x9876_5432_1fed_cba9);
     let n = 20_000;
     let (mut max, mut over, mut max_bounded) = (0.0f64, 0usize, 0.0f64);
     for _ in 0..n {
-        let z = ((1e-7f64).ln() + ((1e-4f64).ln() - (1e-7f64).ln()) * next()).exp();
-        let c = [next(), next(), next()].map(|v| v * z);
+        let z = rng.range(1e-7f64.ln(), 1e-4f64.ln()).exp();
+        let c = rng.uniform3().map(|v| v * z);
         let e = j.recover(c).delta_e;
         max = max.max(e);
         over += (e > 0.01) as usize;
@@ -362,10 +358,10 @@ fn round_trip_very_dark() {
 #[test]
 fn complement_fit_negated_fits_the_colour() {
     let f = Fitter::new(srgb()).unwrap();
-    let mut next = uniform(0x2545_f491_4f6c_dd1du64);
+    let mut rng = Rng::xorshift64(0x2545_f491_4f6c_dd1d);
     let mut worst = 0.0f64;
     for _ in 0..300 {
-        let c = [next(), next(), next()];
+        let c = rng.uniform3();
         let complement = f.fit(c.map(|v| 1.0 - v), None);
         let [a, b, cc] = complement.coefficients.normalised();
         let negated = Coefficients::from_normalised([-a, -b, -cc]);

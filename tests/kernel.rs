@@ -8,36 +8,27 @@ use prism::render::kernel::{
 };
 use prism::simd::{Level, detected};
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f32 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 40) as f32 / (1u64 << 24) as f32
-    }
-}
+mod common;
+use common::Rng;
 
 fn setup(rng: &mut Rng, n: usize, count: usize) -> (SpectralLights, Tile) {
     let nm: Vec<f32> = (0..n)
         .map(|k| 380.0 + (k as f32 + 0.5) * 400.0 / n as f32)
         .collect();
     let lights: Vec<Vec<f32>> = (0..count)
-        .map(|_| (0..n).map(|_| 0.2 + rng.next()).collect())
+        .map(|_| (0..n).map(|_| 0.2 + rng.uniform_f32()).collect())
         .collect();
-    let weights: Vec<[f32; 3]> = (0..n)
-        .map(|_| [rng.next(), rng.next(), rng.next()])
-        .collect();
+    let weights: Vec<[f32; 3]> = (0..n).map(|_| rng.uniform3_f32()).collect();
     let table = Jakob2019::srgb().table();
     let coeffs: Vec<[f32; 3]> = (0..LANES)
-        .map(|_| table.lookup_f32([rng.next(), rng.next(), rng.next()]))
+        .map(|_| table.lookup_f32(rng.uniform3_f32()))
         .collect();
     let tile = Tile {
         a: std::array::from_fn(|p| coeffs[p][0]),
         b: std::array::from_fn(|p| coeffs[p][1]),
         c: std::array::from_fn(|p| coeffs[p][2]),
         factors: (0..count)
-            .map(|_| std::array::from_fn(|_| rng.next()))
+            .map(|_| std::array::from_fn(|_| rng.uniform_f32()))
             .collect(),
     };
     (
@@ -48,7 +39,7 @@ fn setup(rng: &mut Rng, n: usize, count: usize) -> (SpectralLights, Tile) {
 
 #[test]
 fn every_level_and_layout_matches_the_scalar_reference() {
-    let mut rng = Rng(0x1234_5678_9abc_def1);
+    let mut rng = Rng::xorshift64(0x1234_5678_9abc_def1);
     let mut worst = 0.0f32;
     let levels = detected().up_to();
     for n in [1, 7, 8, 16, 31, 32, 64, 81, 96] {

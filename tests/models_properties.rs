@@ -11,9 +11,8 @@ use prism::models::rgb::cylindrical::{hsl_to_rgb, hsv_to_rgb, rgb_to_hsl, rgb_to
 use prism::models::rgb::{TransferFunction, clip, colourspaces, in_gamut};
 use proptest::prelude::*;
 
-fn close(a: &[f64], b: &[f64], tol: f64) -> bool {
-    a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tol)
-}
+mod common;
+use common::all_within;
 
 fn unit() -> impl Strategy<Value = [f64; 3]> {
     [0.0..=1.0f64, 0.0..=1.0f64, 0.0..=1.0f64]
@@ -69,8 +68,8 @@ proptest! {
     /// RGB in [0, 1] → HSV / HSL → RGB returns the input within 1e-12.
     #[test]
     fn hsv_hsl_round_trip(rgb in unit()) {
-        prop_assert!(close(&hsv_to_rgb(rgb_to_hsv(rgb)), &rgb, 1e-12));
-        prop_assert!(close(&hsl_to_rgb(rgb_to_hsl(rgb)), &rgb, 1e-12));
+        prop_assert!(all_within(&hsv_to_rgb(rgb_to_hsv(rgb)), &rgb, 1e-12));
+        prop_assert!(all_within(&hsl_to_rgb(rgb_to_hsl(rgb)), &rgb, 1e-12));
         let h = rgb_to_hsv(rgb)[0];
         prop_assert!((0.0..360.0).contains(&h));
     }
@@ -80,10 +79,10 @@ proptest! {
     /// definition sets C′ = M′ = Y′ = 0 (the excess over 1 is not representable).
     #[test]
     fn cmy_cmyk_round_trip(rgb in unit(), wide in [-2.0..3.0f64, -2.0..3.0f64, -2.0..3.0f64]) {
-        prop_assert!(close(&cmyk_to_rgb(rgb_to_cmyk(rgb)), &rgb, 1e-12));
+        prop_assert!(all_within(&cmyk_to_rgb(rgb_to_cmyk(rgb)), &rgb, 1e-12));
         let cmy = rgb_to_cmy(wide);
         if cmy.iter().fold(f64::INFINITY, |m, &c| m.min(c)) < 1.0 {
-            prop_assert!(close(&cmyk_to_cmy(cmy_to_cmyk(cmy)), &cmy, 1e-9));
+            prop_assert!(all_within(&cmyk_to_cmy(cmy_to_cmyk(cmy)), &cmy, 1e-9));
         } else {
             prop_assert_eq!(cmy_to_cmyk(cmy), [0.0, 0.0, 0.0, 1.0]);
         }
@@ -96,16 +95,16 @@ proptest! {
                           neg in [-0.5..0.5f64, -0.5..0.5f64, -0.5..0.5f64],
                           w in white()) {
         for x in [xyz, neg] {
-            prop_assert!(close(&lab_to_xyz(xyz_to_lab(x, w), w), &x, 1e-9));
+            prop_assert!(all_within(&lab_to_xyz(xyz_to_lab(x, w), w), &x, 1e-9));
             let lab = xyz_to_lab(x, w);
-            prop_assert!(close(&lch_to_lab(lab_to_lch(lab)), &lab, 1e-9));
+            prop_assert!(all_within(&lch_to_lab(lab_to_lch(lab)), &lab, 1e-9));
         }
         // Luv needs a positive denominator X + 15Y + 3Z to be invertible.
         let luv = xyz_to_luv(xyz, w);
         if xyz[1] > 1e-6 {
-            prop_assert!(close(&luv_to_xyz(luv, w), &xyz, 1e-9), "{:?} -> {:?}", xyz, luv);
+            prop_assert!(all_within(&luv_to_xyz(luv, w), &xyz, 1e-9), "{:?} -> {:?}", xyz, luv);
         }
-        prop_assert!(close(&lch_to_luv(luv_to_lch(luv)), &luv, 1e-9));
+        prop_assert!(all_within(&lch_to_luv(luv_to_lch(luv)), &luv, 1e-9));
     }
 
     /// Adaptation white A → white B → white A returns the input within 1e-9,
@@ -114,7 +113,7 @@ proptest! {
     fn adaptation_round_trip(xyz in [0.0..1.5f64, 0.0..1.5f64, 0.0..1.5f64], a in white(), b in white()) {
         for t in ChromaticAdaptationTransform::ALL {
             let back = adapt(adapt(xyz, a, b, t), b, a, t);
-            prop_assert!(close(&back, &xyz, 1e-9), "{t:?}");
+            prop_assert!(all_within(&back, &xyz, 1e-9), "{t:?}");
         }
     }
 
@@ -125,7 +124,7 @@ proptest! {
             for t in ChromaticAdaptationTransform::ALL {
                 let m = space.matrix_xyz_to_rgb_adapted([x, y], t);
                 let one = prism::models::common::mul(&m, xyz);
-                prop_assert!(close(&one, &space.xyz_to_rgb_adapted(xyz, [x, y], t), 1e-12));
+                prop_assert!(all_within(&one, &space.xyz_to_rgb_adapted(xyz, [x, y], t), 1e-12));
             }
         }
     }
@@ -135,10 +134,10 @@ proptest! {
     fn chromaticity_round_trips(x in 0.01..0.8f64, y in 0.01..0.85f64, big_y in 0.0..2.0f64) {
         let xyy = [x, y, big_y];
         if big_y > 0.0 {
-            prop_assert!(close(&xyz_to_xyy(xyy_to_xyz(xyy)), &xyy, 1e-12));
+            prop_assert!(all_within(&xyz_to_xyy(xyy_to_xyz(xyy)), &xyy, 1e-12));
         }
-        prop_assert!(close(&uv_to_xy(xy_to_uv([x, y])), &[x, y], 1e-12));
-        prop_assert!(close(&uv_prime_to_xy(xy_to_uv_prime([x, y])), &[x, y], 1e-12));
+        prop_assert!(all_within(&uv_to_xy(xy_to_uv([x, y])), &[x, y], 1e-12));
+        prop_assert!(all_within(&uv_prime_to_xy(xy_to_uv_prime([x, y])), &[x, y], 1e-12));
     }
 
     /// Transfer functions round-trip on [−1, 2] (BT.1886 on [0, 2], it clips below black)
@@ -152,9 +151,9 @@ proptest! {
             prop_assert!((f.decode(f.encode(v)) - v).abs() <= 1e-12 * v.abs().max(1.0), "{}", space.name());
             let derived = space.derived();
             let back = derived.encoded_to_xyz(derived.xyz_to_encoded(xyz));
-            prop_assert!(close(&back, &xyz, 1e-9), "{}", space.name());
+            prop_assert!(all_within(&back, &xyz, 1e-9), "{}", space.name());
             let back = space.encoded_to_xyz(space.xyz_to_encoded(xyz));
-            prop_assert!(close(&back, &xyz, 2e-4), "{}", space.name());
+            prop_assert!(all_within(&back, &xyz, 2e-4), "{}", space.name());
         }
         let bt1886 = TransferFunction::Bt1886 { l_b: 0.0, l_w: 1.0 };
         let u = v.abs();

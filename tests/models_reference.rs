@@ -19,6 +19,9 @@ use prism::models::rgb::{TransferFunction, colourspace, normalised_primary_matri
 use serde_json::Value;
 use std::sync::OnceLock;
 
+mod common;
+use common::json;
+
 const TOLERANCE: f64 = 1e-9;
 
 /// The three reference files (split to stay under 5 MiB each), their
@@ -26,13 +29,12 @@ const TOLERANCE: f64 = 1e-9;
 fn reference() -> &'static Value {
     static CELL: OnceLock<Value> = OnceLock::new();
     CELL.get_or_init(|| {
-        let parse = |t: &str| -> Value { serde_json::from_str(t).expect("JSON parses") };
-        let mut doc = parse(include_str!("reference/colour_models.json"));
+        let mut doc = json(include_str!("reference/colour_models.json"));
         for part in [
             include_str!("reference/colour_models_rgb.json"),
             include_str!("reference/colour_models_adaptation.json"),
         ] {
-            let part = parse(part);
+            let part = json(part);
             let families = doc["families"].as_object_mut().unwrap();
             for (k, v) in part["families"].as_object().unwrap() {
                 families.insert(k.clone(), v.clone());

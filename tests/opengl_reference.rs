@@ -16,12 +16,14 @@ use prism::render::lighting::{
 };
 use serde_json::Value;
 
+mod common;
+use common::json;
+
 /// Per channel, absolute (colours are in [0, 1]).
 const TOL: f64 = 1e-5;
 
 fn doc() -> Value {
-    let text = include_str!("reference/opengl_lighting.json");
-    serde_json::from_str(text).expect("valid JSON")
+    json(include_str!("reference/opengl_lighting.json"))
 }
 
 fn f(v: &Value) -> f64 {

@@ -31,6 +31,9 @@ use prism::recovery::smits1999;
 use prism::spectra::{SampledSpectrum, SpectralShape};
 use serde_json::Value;
 
+mod common;
+use common::{floats, json, max_abs_diff};
+
 /// prism vs colour spectra, absolute.
 const SPECTRUM_TOL: f64 = 1e-6;
 /// prism's round trip vs colour's (XYZ, RGB, ΔE2000), absolute.
@@ -44,18 +47,7 @@ const EXACT_TOL: f64 = 1e-6;
 
 fn document() -> &'static Value {
     static DOC: OnceLock<Value> = OnceLock::new();
-    DOC.get_or_init(|| {
-        serde_json::from_str(include_str!("reference/colour_recovery.json"))
-            .expect("colour_recovery.json parses")
-    })
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .expect("array")
-        .iter()
-        .map(|x| x.as_f64().expect("number"))
-        .collect()
+    DOC.get_or_init(|| json(include_str!("reference/colour_recovery.json")))
 }
 
 fn triple(v: &Value) -> [f64; 3] {
@@ -131,14 +123,6 @@ fn method_of(name: &str) -> TristimulusMethod {
         "ASTM E308" => TristimulusMethod::AstmE308,
         other => panic!("unknown tristimulus method {other}"),
     }
-}
-
-fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
-    assert_eq!(a.len(), b.len());
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max)
 }
 
 /// colour's round-trip pipeline for a method: its colourspace, the white as

@@ -8,13 +8,15 @@
 //! round trip plus 32-bin sampling; measured below).
 
 use std::path::Path;
-use std::process::Command;
 
 use glam::{DMat4, DVec3};
 use prism::render::frame::{Frame, look_at, render};
 use prism::render::lighting::{Face, Light, LightModel, Lighting, Material, clamp_rgb};
 use prism::render::scene::Scene;
 use serde_json::{Value, json};
+
+mod common;
+use common::{prism_cmd, temp_dir};
 
 fn scene(v: Value) -> Scene {
     Scene::from_json(&v.to_string(), Path::new(".")).unwrap_or_else(|e| panic!("{e}"))
@@ -302,13 +304,9 @@ fn eye_lights_move_with_the_camera_world_lights_do_not() {
     assert!((e1 - e2).abs() > 0.05, "eye light: {e1} vs {e2}");
 }
 
-fn prism() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_prism"))
-}
-
 /// `prism render SCENE -o OUT EXTRA…`.
 fn render_cli(scene: &Path, out: &Path, extra: &[&str]) -> std::process::Output {
-    prism()
+    prism_cmd()
         .arg("render")
         .arg(scene)
         .arg("-o")
@@ -320,7 +318,7 @@ fn render_cli(scene: &Path, out: &Path, extra: &[&str]) -> std::process::Output 
 
 #[test]
 fn cli_render_errors_and_atomic_output() {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let good = quad_scene(json!([{}]), json!({"diffuse": [0.5, 0.5, 0.5]}), json!({}));
     let path = dir.path().join("s.json");
     std::fs::write(&path, good.to_string()).unwrap();
@@ -349,12 +347,12 @@ fn cli_render_errors_and_atomic_output() {
     );
     assert!(!target.exists(), "no output on failure");
 
-    let r = prism()
+    let r = prism_cmd()
         .args(["render", path.to_str().unwrap(), "-o", "x.jpg"])
         .output()
         .unwrap();
     assert_eq!(r.status.code(), Some(2));
-    let r = prism()
+    let r = prism_cmd()
         .args([
             "render",
             path.to_str().unwrap(),
@@ -378,7 +376,7 @@ fn cli_render_errors_and_atomic_output() {
 /// OBJ meshes (tobj), CSV colours, two-sided lighting through the renderer.
 #[test]
 fn obj_meshes_csv_colours_and_back_faces() {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     // A square in z = 0 as an OBJ, wound counter-clockwise from +z.
     std::fs::write(
         dir.path().join("sq.obj"),
@@ -435,7 +433,7 @@ fn obj_meshes_csv_colours_and_back_faces() {
 #[test]
 fn hoisting_equals_the_per_wavelength_loop() {
     let text = std::fs::read_to_string("examples/scenes/readme.json").unwrap();
-    let mut v: Value = serde_json::from_str(&text).unwrap();
+    let mut v = common::json(&text);
     v["image"] = json!({"width": 96, "height": 64});
     v["light_model"]["two_sided"] = json!(true);
     v["render"]["wavelengths"] = json!(32);
@@ -498,7 +496,7 @@ fn energy_conservation_is_checked_per_wavelength() {
         rgb.energy
     );
 
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let path = dir.path().join("hot.json");
     std::fs::write(&path, v("spectral").to_string()).unwrap();
     let out = dir.path().join("hot.png");
@@ -517,13 +515,13 @@ fn energy_conservation_is_checked_per_wavelength() {
 /// spectra), and the channels named by wavelength.
 #[test]
 fn spectral_exr_round_trip() {
-    let dir = tempfile::tempdir().unwrap();
+    let dir = temp_dir();
     let scene = "examples/scenes/readme.json";
     let exr = dir.path().join("s.exr");
     let png = dir.path().join("from_exr.png");
     let direct = dir.path().join("direct.png");
     let run = |args: &[&str]| {
-        let r = prism().args(args).output().unwrap();
+        let r = prism_cmd().args(args).output().unwrap();
         assert!(
             r.status.success(),
             "{args:?}: {}",
@@ -565,12 +563,12 @@ fn spectral_exr_round_trip() {
         .unwrap();
     assert!(worst <= 1, "max 8-bit difference {worst}");
     // Wrong uses are usage errors.
-    let r = prism()
+    let r = prism_cmd()
         .args(["render", scene, "-o", "x.png", "--spectral-exr"])
         .output()
         .unwrap();
     assert_eq!(r.status.code(), Some(2));
-    let r = prism()
+    let r = prism_cmd()
         .args(["color", "--image", exr.to_str().unwrap()])
         .output()
         .unwrap();
@@ -663,7 +661,7 @@ fn auto_wavelengths_match_a_1_nm_render() {
     assert!(names.len() >= 20, "{names:?}");
     for name in &names {
         let text = std::fs::read_to_string(format!("examples/scenes/{name}.json")).unwrap();
-        let mut v: Value = serde_json::from_str(&text).unwrap();
+        let mut v = common::json(&text);
         // Every example scene, the rgb ones rendered spectrally too.
         v["render"]["mode"] = json!("spectral");
         v["image"] = json!({"width": 48, "height": 32});
@@ -683,7 +681,7 @@ fn auto_wavelengths_match_a_1_nm_render() {
         eprintln!("{name}: auto vs 1 nm worst ΔE2000 {worst:.2e}");
         assert!(worst <= 0.5, "{name}: ΔE2000 {worst}");
     }
-    let r = prism()
+    let r = prism_cmd()
         .args(["render", "examples/scenes/readme.json", "-o"])
         .arg(std::env::temp_dir().join("prism-explain.png"))
         .args(["--explain", "--width", "16", "--height", "12"])

@@ -26,6 +26,9 @@ use prism::spectra::{Interpolation, SampledSpectrum, SpectralShape, read_csv_str
 use prism::temperature::{cie_d, hernandez1999, mccamy1992, ohno2013, robertson1968};
 use serde_json::Value;
 
+mod common;
+use common::{floats, json};
+
 // ---------------------------------------------------------------------------
 // Helpers
 // ---------------------------------------------------------------------------
@@ -34,23 +37,11 @@ fn shape(start: f64, end: f64, interval: f64) -> SpectralShape {
     SpectralShape::new(start, end, interval).expect("test shape is valid")
 }
 
-fn json(text: &str) -> Value {
-    serde_json::from_str(text).expect("reference JSON parses")
-}
-
 static XYZ_REF: LazyLock<Value> = LazyLock::new(|| json(include_str!("reference/colour_xyz.json")));
 static TEMPERATURE_REF: LazyLock<Value> =
     LazyLock::new(|| json(include_str!("reference/colour_temperature.json")));
 static STABILITY_REF: LazyLock<Value> =
     LazyLock::new(|| json(include_str!("reference/colour_stability.json")));
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap_or_else(|| panic!("array: {v}"))
-        .iter()
-        .map(|x| x.as_f64().expect("number"))
-        .collect()
-}
 
 /// An inline SPEC of `colour_xyz.json` (`{"wavelengths", "values",
 /// "interpolation": "default"}`) as a spectrum with colour's interpolator.

@@ -24,12 +24,12 @@ use prism::temperature::{
 };
 use serde_json::Value;
 
+mod common;
+use common::json;
+
 fn reference() -> &'static Value {
     static CELL: OnceLock<Value> = OnceLock::new();
-    CELL.get_or_init(|| {
-        serde_json::from_str(include_str!("reference/colour_temperature.json"))
-            .expect("reference JSON parses")
-    })
+    CELL.get_or_init(|| json(include_str!("reference/colour_temperature.json")))
 }
 
 fn cases(key: &str) -> &'static [Value] {

@@ -18,40 +18,34 @@ use prism::render::kernel::{
 };
 use prism::simd::{Level, detected};
 
+#[path = "../tests/common/mod.rs"]
+mod common;
+use common::Rng;
+
 const TILES: usize = 1024;
 const LIGHTS: usize = 4;
 
-fn lcg(seed: u64) -> impl FnMut() -> f32 {
-    let mut s = seed;
-    move || {
-        s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (s >> 40) as f32 / (1u64 << 24) as f32
-    }
-}
-
 fn setup(n: usize) -> (SpectralLights, Vec<Tile>) {
-    let mut next = lcg(n as u64);
+    let mut rng = Rng::lcg64(n as u64);
     let nm: Vec<f32> = (0..n)
         .map(|k| 380.0 + (k as f32 + 0.5) * 400.0 / n as f32)
         .collect();
     let lights: Vec<Vec<f32>> = (0..LIGHTS)
-        .map(|_| (0..n).map(|_| next()).collect())
+        .map(|_| (0..n).map(|_| rng.uniform_f32()).collect())
         .collect();
-    let weights = (0..n).map(|_| [next(), next(), next()]).collect();
+    let weights = (0..n).map(|_| rng.uniform3_f32()).collect();
     let table = Jakob2019::srgb().table();
     let tiles = (0..TILES)
         .map(|_| {
             let c: Vec<[f32; 3]> = (0..LANES)
-                .map(|_| table.lookup_f32([next(), next(), next()]))
+                .map(|_| table.lookup_f32(rng.uniform3_f32()))
                 .collect();
             Tile {
                 a: std::array::from_fn(|p| c[p][0]),
                 b: std::array::from_fn(|p| c[p][1]),
                 c: std::array::from_fn(|p| c[p][2]),
                 factors: (0..LIGHTS)
-                    .map(|_| std::array::from_fn(|_| next()))
+                    .map(|_| std::array::from_fn(|_| rng.uniform_f32()))
                     .collect(),
             }
         })

@@ -14,19 +14,21 @@ use prism::models::cie_lab::xyz_to_lab;
 use prism::models::cie_xyy::xy_to_xyz;
 use prism::models::rgb::colourspace;
 
+#[path = "../tests/common/mod.rs"]
 mod common;
-use common::values;
+use common::Rng;
 
 const N: usize = 1_000_000;
 
 fn conversions(c: &mut Criterion) {
     let srgb = colourspace("sRGB").unwrap();
     let d65 = xy_to_xyz(srgb.whitepoint());
-    let xyz = values(N, 1)
+    let xyz = Rng::lcg64(1)
+        .triples(N)
         .into_iter()
         .map(|v| v.map(|c| c * 0.9))
         .collect::<Vec<_>>();
-    let rgb = values(N, 2);
+    let rgb = Rng::lcg64(2).triples(N);
     let mut out = vec![[0.0f64; 3]; N];
     let mut g = c.benchmark_group("models_1e6");
     g.throughput(Throughput::Elements(N as u64));
@@ -68,8 +70,8 @@ fn conversions(c: &mut Criterion) {
     });
     // ΔE2000 between pairs of Lab colours spread over the gamut.
     let to_lab = |v: &[f64; 3]| [v[0] * 100.0, v[1] * 200.0 - 100.0, v[2] * 200.0 - 100.0];
-    let lab1: Vec<[f64; 3]> = values(N, 3).iter().map(to_lab).collect();
-    let lab2: Vec<[f64; 3]> = values(N, 4).iter().map(to_lab).collect();
+    let lab1: Vec<[f64; 3]> = Rng::lcg64(3).triples(N).iter().map(to_lab).collect();
+    let lab2: Vec<[f64; 3]> = Rng::lcg64(4).triples(N).iter().map(to_lab).collect();
     let mut de = vec![0.0f64; N];
     g.bench_function(BenchmarkId::new("delta_e_2000", "prism"), |b| {
         b.iter(|| {

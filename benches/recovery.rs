@@ -24,8 +24,9 @@ use prism::recovery::mallett2019::Basis;
 use prism::recovery::{Method, smits1999, upsample};
 use prism::spectra::SpectralShape;
 
+#[path = "../tests/common/mod.rs"]
 mod common;
-use common::values as colours;
+use common::Rng;
 
 const BATCH: usize = 1024;
 
@@ -38,7 +39,7 @@ fn stratified(n: usize) -> Vec<f64> {
 
 fn to_380_780(c: &mut Criterion) {
     let shape = SpectralShape::new(380.0, 780.0, 5.0).unwrap();
-    let rgb = colours(BATCH, 7);
+    let rgb = Rng::lcg64(7).triples(BATCH);
     for m in Method::ALL {
         upsample([0.5; 3], m, shape).unwrap(); // build tables / pipelines
     }
@@ -92,7 +93,7 @@ fn to_380_780(c: &mut Criterion) {
 
 fn jakob_eval(c: &mut Criterion) {
     let jakob = Jakob2019::srgb();
-    let rgb = colours(BATCH, 11);
+    let rgb = Rng::lcg64(11).triples(BATCH);
     let mut g = c.benchmark_group("jakob2019_eval");
     g.throughput(Throughput::Elements(BATCH as u64));
     g.bench_function("lookup_only", |b| {
@@ -168,8 +169,8 @@ fn jakob_per_rgb(c: &mut Criterion) {
     let table = Jakob2019::srgb().table();
     let to32 =
         |v: Vec<[f64; 3]>| -> Vec<[f32; 3]> { v.iter().map(|c| c.map(|v| v as f32)).collect() };
-    let l2 = to32(colours(BATCH, 11));
-    let beyond = to32(colours(1 << 20, 13));
+    let l2 = to32(Rng::lcg64(11).triples(BATCH));
+    let beyond = to32(Rng::lcg64(13).triples(1 << 20));
     let mut g = c.benchmark_group("jakob2019_per_rgb");
     for n in [32, 81] {
         let wl: Vec<f32> = stratified(n).iter().map(|&v| v as f32).collect();

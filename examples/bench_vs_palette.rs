@@ -26,9 +26,9 @@ use prism::models::cie_xyy::xy_to_xyz;
 use prism::models::rgb::colourspace;
 
 // The same inputs as benches/models.rs.
-#[path = "../benches/common/mod.rs"]
+#[path = "../tests/common/mod.rs"]
 mod common;
-use common::values;
+use common::Rng;
 
 /// Median seconds per element of `f` (one pass over `n` elements) over 7 passes.
 fn median_per_item(n: usize, mut f: impl FnMut()) -> f64 {
@@ -58,11 +58,12 @@ fn main() {
         .unwrap_or(1_000_000);
     let srgb = colourspace("sRGB").unwrap();
     let d65 = xy_to_xyz(srgb.whitepoint());
-    let xyz: Vec<[f64; 3]> = values(n, 1)
+    let xyz: Vec<[f64; 3]> = Rng::lcg64(1)
+        .triples(n)
         .into_iter()
         .map(|v| v.map(|c| c * 0.9))
         .collect();
-    let rgb = values(n, 2);
+    let rgb = Rng::lcg64(2).triples(n);
     let mut p = vec![[0.0f64; 3]; n];
     let mut q = vec![[0.0f64; 3]; n];
     let mut out = Vec::new();
@@ -118,8 +119,8 @@ fn main() {
     ));
 
     let to_lab = |v: &[f64; 3]| [v[0] * 100.0, v[1] * 200.0 - 100.0, v[2] * 200.0 - 100.0];
-    let lab1: Vec<[f64; 3]> = values(n, 3).iter().map(to_lab).collect();
-    let lab2: Vec<[f64; 3]> = values(n, 4).iter().map(to_lab).collect();
+    let lab1: Vec<[f64; 3]> = Rng::lcg64(3).triples(n).iter().map(to_lab).collect();
+    let lab2: Vec<[f64; 3]> = Rng::lcg64(4).triples(n).iter().map(to_lab).collect();
     let mut dp = vec![0.0f64; n];
     let mut dq = vec![0.0f64; n];
     let prism_s = median_per_item(n, || {

@@ -21,6 +21,10 @@ use std::time::Instant;
 use prism::models::rgb;
 use prism::recovery::jakob2019::{Coefficients, Fitter, Jakob2019, Table, build_table_with};
 
+#[path = "../tests/common/mod.rs"]
+mod common;
+use common::Rng;
+
 fn part_path(base: &Path, suffix: &str) -> PathBuf {
     let stem = base
         .file_stem()
@@ -54,14 +58,7 @@ fn bench() {
     let j = Jakob2019::srgb();
     let n_rgb = 1 << 16;
     // Deterministic pseudo-random RGB in the cube.
-    let mut state = 0x2545_f491_4f6c_dd1du64;
-    let mut next = || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let random: Vec<[f64; 3]> = (0..n_rgb).map(|_| [next(), next(), next()]).collect();
+    let random = Rng::xorshift64(0x2545_f491_4f6c_dd1d).triples(n_rgb);
     // Coherent: neighbouring texels of a smooth image (a raster sweep of the cube).
     let coherent: Vec<[f64; 3]> = (0..n_rgb)
         .map(|i| {

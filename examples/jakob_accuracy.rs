@@ -8,6 +8,10 @@
 //! jakob_accuracy [colours]` (default 200 000).
 use prism::recovery::jakob2019::{Coefficients, Jakob2019};
 
+#[path = "../tests/common/mod.rs"]
+mod common;
+use common::Rng;
+
 fn main() {
     let n: usize = std::env::args()
         .nth(1)
@@ -36,17 +40,11 @@ fn main() {
         sum / cells,
         sum32 / cells
     );
-    let mut state = 0x9e37_79b9_7f4a_7c15u64;
-    let mut next = || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = Rng::xorshift64(0x9e37_79b9_7f4a_7c15);
     let (mut max, mut worst, mut over, mut max32, mut over32) = (0.0f64, [0.0; 3], 0, 0.0f64, 0);
     for i in 0..n {
-        let c = [next(), next(), next()];
-        let p = if i % 2 == 0 { 1.0 } else { 1.0 + 4.0 * next() };
+        let c = rng.uniform3();
+        let p = if i % 2 == 0 { 1.0 } else { rng.range(1.0, 5.0) };
         let c = c.map(|v| v.powf(p));
         let e = j.recover(c).delta_e;
         if e > max {
@@ -63,34 +61,37 @@ fn main() {
     // Next to white and along the greys, where the table's cells are
     // smallest and uniform random colours almost never land; and very dark
     // colours (the largest channel log-uniform in 1e-7 … 1e-4).
-    let mut band =
-        |name: &str, count: usize, colour: &mut dyn FnMut(&mut dyn FnMut() -> f64) -> [f64; 3]| {
-            let (mut max, mut worst, mut over) = (0.0f64, [0.0; 3], 0);
-            for _ in 0..count {
-                let c = colour(&mut next);
-                let e = j.recover(c).delta_e.max(f32_error(c));
-                if e > max {
-                    (max, worst) = (e, c);
-                }
-                over += (e > 0.01) as usize;
+    let mut band = |name: &str, count: usize, colour: &mut dyn FnMut(&mut Rng) -> [f64; 3]| {
+        let (mut max, mut worst, mut over) = (0.0f64, [0.0; 3], 0);
+        for _ in 0..count {
+            let c = colour(&mut rng);
+            let e = j.recover(c).delta_e.max(f32_error(c));
+            if e > max {
+                (max, worst) = (e, c);
             }
-            println!("{count} {name}: max {max:.4} at {worst:?}, {over} above 0.01");
-        };
+            over += (e > 0.01) as usize;
+        }
+        println!("{count} {name}: max {max:.4} at {worst:?}, {over} above 0.01");
+    };
     for width in [0.1, 1e-2, 1e-3, 1e-5] {
-        band(&format!("within {width:e} of white"), n / 10, &mut |next| {
-            [0; 3].map(|_| 1.0 - width * next())
+        band(&format!("within {width:e} of white"), n / 10, &mut |rng| {
+            [0; 3].map(|_| 1.0 - width * rng.uniform())
         });
     }
-    band("within 0.1 % of grey", n / 10, &mut |next| {
-        let g = next();
-        [g, g * (1.0 - 1e-3 * next()), g * (1.0 - 1e-3 * next())]
+    band("within 0.1 % of grey", n / 10, &mut |rng| {
+        let g = rng.uniform();
+        [
+            g,
+            g * (1.0 - 1e-3 * rng.uniform()),
+            g * (1.0 - 1e-3 * rng.uniform()),
+        ]
     });
     band(
         "very dark (largest channel 1e-7 … 1e-4)",
         n / 4,
-        &mut |next| {
-            let z = ((1e-7f64).ln() + ((1e-4f64).ln() - (1e-7f64).ln()) * next()).exp();
-            [next(), next(), next()].map(|v| v * z)
+        &mut |rng| {
+            let z = rng.range(1e-7f64.ln(), 1e-4f64.ln()).exp();
+            rng.uniform3().map(|v| v * z)
         },
     );
 }

@@ -12,16 +12,9 @@ use std::time::Instant;
 
 use prism::recovery::jakob2019::{Table, eval_normalised_f32, normalised_wavelengths};
 
-fn colours(n: usize, seed: u64) -> Vec<[f32; 3]> {
-    let mut s = seed;
-    let mut next = || {
-        s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((s >> 40) as f32) / (1u64 << 24) as f32
-    };
-    (0..n).map(|_| [next(), next(), next()]).collect()
-}
+#[path = "../tests/common/mod.rs"]
+mod common;
+use common::Rng;
 
 /// Consume a spectrum: lane-wise sums (vectorised, no long dependency chain).
 #[inline(always)]
@@ -93,10 +86,11 @@ fn main() {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(15);
-    let small = colours(1024, 11);
-    let large = colours(1 << 20, 12345);
+    let small = Rng::lcg64(11).triples_f32(1024);
+    let large = Rng::lcg64(12345).triples_f32(1 << 20);
     // L1-resident: 1024 colours within a few table cells (compute only).
-    let tiny: Vec<[f32; 3]> = colours(1024, 3)
+    let tiny: Vec<[f32; 3]> = Rng::lcg64(3)
+        .triples_f32(1024)
         .iter()
         .map(|c| c.map(|v| 0.5 + 1e-3 * v))
         .collect();

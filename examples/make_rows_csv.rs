@@ -5,6 +5,10 @@
 
 use std::io::Write;
 
+#[path = "../tests/common/mod.rs"]
+mod common;
+use common::Rng;
+
 fn main() -> std::io::Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let usage = "usage: make_rows_csv ROWS OUT.csv [--no-name]";
@@ -21,21 +25,20 @@ fn main() -> std::io::Result<()> {
         write!(out, "name,")?;
     }
     writeln!(out, "{}", header.join(","))?;
-    // A small LCG drives a few sinusoids per row: smooth, in [0.02, 0.98].
-    let mut state: u64 = 0x2545_f491_4f6c_dd1d;
-    let mut next = || {
-        state = state
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    // An LCG drives a few sinusoids per row: smooth, in [0.02, 0.98].
+    let mut rng = Rng::lcg64(0x2545_f491_4f6c_dd1d);
     let mut line = String::with_capacity(1024);
     for r in 0..rows {
         line.clear();
         if named {
             line.push_str(&format!("s{r},"));
         }
-        let (a, b, p, q) = (next(), next(), next() * 6.3, next() * 6.3);
+        let (a, b, p, q) = (
+            rng.uniform(),
+            rng.uniform(),
+            rng.uniform() * 6.3,
+            rng.uniform() * 6.3,
+        );
         for (i, &w) in wavelengths.iter().enumerate() {
             let x = (f64::from(w) - 380.0) / 400.0;
             let v = 0.5 + 0.3 * a * (6.0 * x + p).sin() + 0.18 * b * (13.0 * x + q).cos();

@@ -4,6 +4,10 @@
 //! overlaps), at sizes inside L2, the size of the Jakob 2019 node table
 //! (50 MB) and far beyond, on 2 MiB pages where the kernel grants them (as
 //! the table asks for).  `cargo run --release --example memory_latency`.
+#[path = "../tests/common/mod.rs"]
+mod common;
+use common::Rng;
+
 fn main() {
     for mb in [2usize, 50, 400] {
         let lines = mb * 1024 * 1024 / 64;
@@ -23,12 +27,9 @@ fn main() {
         next.resize(lines * 8, 0);
         // One random cycle through all lines (Fisher-Yates, xorshift).
         let mut order: Vec<usize> = (0..lines).collect();
-        let mut s = 0x9e37_79b9_7f4a_7c15u64;
+        let mut rng = Rng::xorshift64(0x9e37_79b9_7f4a_7c15);
         for i in (1..lines).rev() {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            order.swap(i, (s % (i as u64 + 1)) as usize);
+            order.swap(i, (rng.next_u64() % (i as u64 + 1)) as usize);
         }
         for w in 0..lines {
             next[order[w] * 8] = order[(w + 1) % lines] * 8;

@@ -12,7 +12,7 @@ use prism::recovery::{Method, RoundTrip, upsample};
 use prism::spectra::{SampledSpectrum, SpectralShape, read_csv_str};
 
 mod common;
-use common::{floats, json, temp_dir};
+use common::{floats, json, temp_dir, write_file};
 
 /// `prism args…` in `dir`, stdin empty: (exit code, stdout, stderr).
 fn run(args: &[&str], dir: &Path) -> (i32, String, String) {
@@ -362,11 +362,11 @@ fn plot_writes_a_png() {
 #[test]
 fn plot_writes_an_svg_of_files_and_names() {
     let d = temp_dir();
-    std::fs::write(
-        d.path().join("two.csv"),
+    write_file(
+        d.path(),
+        "two.csv",
         "wavelength,flat,ramp\n400,0.5,0.1\n500,0.5,0.4\n600,0.5,0.7\n700,0.5,0.9\n",
-    )
-    .unwrap();
+    );
     let (c, _, err) = run(
         &[
             "plot",
@@ -394,8 +394,8 @@ fn plot_writes_an_svg_of_files_and_names() {
 #[test]
 fn plot_bad_inputs_name_the_file_and_leave_nothing() {
     let d = temp_dir();
-    std::fs::write(d.path().join("bad.csv"), "wavelength,x\n400,0.5\n500,abc\n").unwrap();
-    std::fs::write(d.path().join("keep.png"), b"old").unwrap();
+    write_file(d.path(), "bad.csv", "wavelength,x\n400,0.5\n500,abc\n");
+    write_file(d.path(), "keep.png", "old");
     fails(
         &["plot", "bad.csv", "-o", "keep.png"],
         d.path(),
@@ -431,7 +431,7 @@ fn plot_bad_inputs_name_the_file_and_leave_nothing() {
 fn plot_values_too_large_to_plot_are_an_error() {
     let d = temp_dir();
     let text = "wavelength,x\n400,1.7e308\n500,1.7e308\n600,1.7e308\n";
-    std::fs::write(d.path().join("huge.csv"), text).unwrap();
+    write_file(d.path(), "huge.csv", text);
     fails(
         &["plot", "huge.csv", "-o", "out.png"],
         d.path(),

@@ -16,7 +16,7 @@ use prism::render::scene::Scene;
 use serde_json::{Value, json};
 
 mod common;
-use common::{prism_cmd, temp_dir};
+use common::{prism_cmd, temp_dir, write_file};
 
 fn scene(v: Value) -> Scene {
     Scene::from_json(&v.to_string(), Path::new(".")).unwrap_or_else(|e| panic!("{e}"))
@@ -320,8 +320,7 @@ fn render_cli(scene: &Path, out: &Path, extra: &[&str]) -> std::process::Output 
 fn cli_render_errors_and_atomic_output() {
     let dir = temp_dir();
     let good = quad_scene(json!([{}]), json!({"diffuse": [0.5, 0.5, 0.5]}), json!({}));
-    let path = dir.path().join("s.json");
-    std::fs::write(&path, good.to_string()).unwrap();
+    let path = write_file(dir.path(), "s.json", &good.to_string());
     let out = dir.path().join("out.png");
     let ok = render_cli(&path, &out, &[]);
     assert!(
@@ -378,16 +377,12 @@ fn cli_render_errors_and_atomic_output() {
 fn obj_meshes_csv_colours_and_back_faces() {
     let dir = temp_dir();
     // A square in z = 0 as an OBJ, wound counter-clockwise from +z.
-    std::fs::write(
-        dir.path().join("sq.obj"),
+    write_file(
+        dir.path(),
+        "sq.obj",
         "v -2 -2 0\nv 2 -2 0\nv 2 2 0\nv -2 2 0\nf 1 2 3\nf 1 3 4\n",
-    )
-    .unwrap();
-    std::fs::write(
-        dir.path().join("r.csv"),
-        "wavelength,flat\n380,0.25\n780,0.25\n",
-    )
-    .unwrap();
+    );
+    write_file(dir.path(), "r.csv", "wavelength,flat\n380,0.25\n780,0.25\n");
     let mk = |eye: [f64; 3], two_sided: bool| {
         let v = json!({
             "image": {"width": 20, "height": 20},
@@ -497,8 +492,7 @@ fn energy_conservation_is_checked_per_wavelength() {
     );
 
     let dir = temp_dir();
-    let path = dir.path().join("hot.json");
-    std::fs::write(&path, v("spectral").to_string()).unwrap();
+    let path = write_file(dir.path(), "hot.json", &v("spectral").to_string());
     let out = dir.path().join("hot.png");
     let r = render_cli(&path, &out, &["--strict"]);
     assert_eq!(r.status.code(), Some(1));

@@ -8,25 +8,13 @@
 //! `benches/readme_numbers.py`.
 
 use std::hint::black_box;
-use std::time::Instant;
 
 use prism::colorimetry::{Observer, Tristimulus, TristimulusMethod};
 use prism::spectra::{Interpolation, SampledSpectrum, SpectralShape};
 
-/// Median seconds per call of `f`, timing `reps` batches of `iters` calls.
-fn median_secs(reps: usize, iters: usize, mut f: impl FnMut()) -> f64 {
-    let mut times: Vec<f64> = (0..reps)
-        .map(|_| {
-            let t = Instant::now();
-            for _ in 0..iters {
-                f();
-            }
-            t.elapsed().as_secs_f64() / iters as f64
-        })
-        .collect();
-    times.sort_by(f64::total_cmp);
-    times[reps / 2]
-}
+#[path = "../tests/common/mod.rs"]
+mod common;
+use common::median_secs;
 
 /// A smooth reflectance, the kind both sides integrate.
 fn reflectance(w: f64, phase: f64) -> f64 {

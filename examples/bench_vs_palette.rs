@@ -15,7 +15,6 @@
 //! differences are rounding.
 
 use std::hint::black_box;
-use std::time::Instant;
 
 use palette::color_difference::Ciede2000;
 use palette::white_point::D65;
@@ -28,20 +27,12 @@ use prism::models::rgb::colourspace;
 // The same inputs as benches/models.rs.
 #[path = "../tests/common/mod.rs"]
 mod common;
-use common::Rng;
+use common::{Rng, median_secs};
 
 /// Median seconds per element of `f` (one pass over `n` elements) over 7 passes.
 fn median_per_item(n: usize, mut f: impl FnMut()) -> f64 {
     f();
-    let mut t: Vec<f64> = (0..7)
-        .map(|_| {
-            let s = Instant::now();
-            f();
-            s.elapsed().as_secs_f64() / n as f64
-        })
-        .collect();
-    t.sort_by(f64::total_cmp);
-    t[3]
+    median_secs(7, 1, f) / n as f64
 }
 
 fn max_diff(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {

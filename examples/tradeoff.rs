@@ -54,6 +54,10 @@ use prism::render::frame::render;
 use prism::render::scene::{Mode, Scene, Wavelengths};
 use prism::spectra::{SampledSpectrum, SpectralShape};
 
+#[path = "../tests/common/mod.rs"]
+mod common;
+use common::median_secs_lasting;
+
 type Res<T> = Result<T, Box<dyn std::error::Error>>;
 
 static FONT: &[u8] = include_bytes!("../data/fonts/DejaVuSans.ttf");
@@ -68,26 +72,6 @@ fn de(a: [f64; 3], b: [f64; 3], white: [f64; 3]) -> f64 {
         xyz_to_lab(b, white),
         ParametricFactors::REFERENCE,
     )
-}
-
-/// Median seconds per call of `f` over `reps` repeats, each at least
-/// `min_s` long.
-fn median_s(reps: usize, min_s: f64, mut f: impl FnMut()) -> f64 {
-    let t = Instant::now();
-    f();
-    let once = t.elapsed().as_secs_f64().max(1e-9);
-    let loops = ((min_s / once).ceil() as usize).max(1);
-    let mut times: Vec<f64> = (0..reps)
-        .map(|_| {
-            let t = Instant::now();
-            for _ in 0..loops {
-                f();
-            }
-            t.elapsed().as_secs_f64() / loops as f64
-        })
-        .collect();
-    times.sort_by(f64::total_cmp);
-    times[reps / 2]
 }
 
 #[derive(Clone)]
@@ -261,7 +245,7 @@ fn tristimulus_case(
                     .iter()
                     .map(|s| Ok(fix(t.xyz(s)?.to_array())))
                     .collect::<Res<_>>()?;
-                let time = median_s(5, 0.01, || {
+                let time = median_secs_lasting(5, 0.01, || {
                     for s in &inputs {
                         black_box(t.xyz(black_box(s)).unwrap());
                     }
@@ -287,7 +271,7 @@ fn tristimulus_case(
                     xyz.push(fix(n.xyz(s.values())));
                     naives.push(n);
                 }
-                let time = median_s(5, 0.01, || {
+                let time = median_secs_lasting(5, 0.01, || {
                     for (s, n) in inputs.iter().zip(&naives) {
                         black_box(fix(n.xyz(black_box(s.values()))));
                     }
@@ -455,7 +439,7 @@ fn renderer(rows: &mut Vec<Row>, scale: f64, reps: usize) -> Res<()> {
                     )
                 })
                 .collect();
-            let time = median_s(reps, 0.05, || {
+            let time = median_secs_lasting(reps, 0.05, || {
                 black_box(render(&s, &|_| {}).unwrap());
             });
             let row = Row {
@@ -495,7 +479,7 @@ fn upsampling(rows: &mut Vec<Row>) -> Res<()> {
             .map(|&c| Ok(upsample(c, m, shape)?.delta_e_2000))
             .collect::<Res<_>>()?;
         let mut out = vec![0.0; wavelengths.len()];
-        let time = median_s(5, 0.02, || {
+        let time = median_secs_lasting(5, 0.02, || {
             for &c in &grid {
                 match m {
                     Method::Smits1999 => {

@@ -124,7 +124,7 @@ proptest! {
         for space in colourspaces() {
             for t in ChromaticAdaptationTransform::ALL {
                 let m = space.matrix_xyz_to_rgb_adapted([x, y], t);
-                let one = prism::models::common::mul(&m, xyz);
+                let one = prism::math::mul(&m, xyz);
                 prop_assert!(close(&one, &space.xyz_to_rgb_adapted(xyz, [x, y], t), 1e-12));
             }
         }

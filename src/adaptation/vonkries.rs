@@ -13,7 +13,7 @@
 use glam::DMat3;
 
 use crate::error::{Error, Result};
-use crate::models::common::{mat3, mul};
+use crate::math::{mat3, mul};
 
 /// The cone-response matrix M of a von Kries-type transform.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -61,7 +61,7 @@ impl ChromaticAdaptationTransform {
 
     /// Parse a name, case- and punctuation-insensitively (`"cat02"`, `"von-kries"`).
     pub fn from_name(name: &str) -> Result<Self> {
-        let key = crate::models::common::name_key;
+        let key = crate::math::name_key;
         let k = key(name);
         Self::ALL
             .into_iter()
@@ -124,7 +124,7 @@ pub fn matrix_von_kries(
     let m = transform.matrix();
     let rgb_w = mul(&m, xyz_w);
     let rgb_wr = mul(&m, xyz_wr);
-    let d = [0, 1, 2].map(|i| crate::models::sdiv(rgb_wr[i], rgb_w[i]));
+    let d = [0, 1, 2].map(|i| crate::math::sdiv(rgb_wr[i], rgb_w[i]));
     let diag = DMat3::from_diagonal(glam::DVec3::from_array(d));
     m.inverse() * diag * m
 }

@@ -18,7 +18,7 @@ use super::{CliError, CliResult, ColorArgs, Field, Format, Method, default_forma
 
 use glam::DMat3;
 use prism::adaptation::{ChromaticAdaptationTransform, matrix_von_kries};
-use prism::models::common;
+use prism::math;
 
 /// Tolerance of `in_gamut` on the encoded values: half an 8-bit code value,
 /// so that e.g. the D65 spectrum (xy 0.31271, 0.32902) counts as sRGB's white.
@@ -296,7 +296,7 @@ pub(super) fn derive(
         [0.0; 3]
     };
     let linear = match &cat {
-        Some(m) => cs.xyz_to_rgb(common::mul(m, xyz1)),
+        Some(m) => cs.xyz_to_rgb(math::mul(m, xyz1)),
         None => cs.xyz_to_rgb(xyz1),
     };
     let rgb = cs.transfer().encode3(linear);

@@ -45,7 +45,7 @@ fn find_entry<'a>(
     kind: &'static str,
     name: &str,
 ) -> Result<&'a NamedSpectrum> {
-    let key = crate::models::common::name_key;
+    let key = crate::math::name_key;
     set.iter()
         .find(|s| key(&s.name) == key(name))
         .ok_or_else(|| Error::UnknownName {
@@ -99,7 +99,7 @@ pub fn illuminant(name: &str) -> Result<&'static SampledSpectrum> {
 /// Only the file whose header names it is parsed (a command needing one
 /// illuminant does not pay for all 48).
 pub fn illuminant_entry(name: &str) -> Result<&'static NamedSpectrum> {
-    let key = crate::models::common::name_key;
+    let key = crate::math::name_key;
     let wanted = key(name);
     let holds = |text: &str| {
         text.lines().next().is_some_and(|header| {

@@ -10,7 +10,7 @@
 //! white); L* is 0–100.  Use [`crate::models::cie_xyy::xy_to_xyz`] for a white given as xy.
 
 use super::common::{jab_to_jch, jch_to_jab};
-use super::sdiv;
+use crate::math::sdiv;
 
 const EPSILON: f64 = (24.0 / 116.0) * (24.0 / 116.0) * (24.0 / 116.0);
 

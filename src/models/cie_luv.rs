@@ -10,7 +10,7 @@
 
 use super::cie_lab::{f, f_inverse};
 use super::common::{jab_to_jch, jch_to_jab};
-use super::sdiv;
+use crate::math::sdiv;
 
 /// XYZ → CIELUV relative to the reference white `white` (XYZ, same scale).
 pub fn xyz_to_luv(xyz: [f64; 3], white: [f64; 3]) -> [f64; 3] {

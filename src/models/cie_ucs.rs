@@ -8,7 +8,7 @@
 //!
 //! A zero denominator (off any physical chromaticity) gives 0, as colour-science's `sdiv`.
 
-use super::sdiv;
+use crate::math::sdiv;
 
 /// xy → CIE 1960 uv.
 pub fn xy_to_uv(xy: [f64; 2]) -> [f64; 2] {

@@ -5,7 +5,7 @@
 //! X = x Y / y,  Z = (1 − x − y) Y / y
 //! ```
 
-use super::sdiv;
+use crate::math::sdiv;
 
 /// The CIE 1931 chromaticity of CIE illuminant D65 (CIE 15:2018 Table 9.1), the
 /// default chromaticity reported for black.

@@ -18,9 +18,3 @@ pub mod cie_ucs;
 pub mod cie_xyy;
 pub mod common;
 pub mod rgb;
-
-/// `a / b`, or 0 where `b` is 0 (colour-science's `sdiv`, "Ignore Zero Conversion").
-#[inline]
-pub(crate) fn sdiv(a: f64, b: f64) -> f64 {
-    if b == 0.0 { 0.0 } else { a / b }
-}

@@ -76,7 +76,7 @@ impl Method {
     ///
     /// Errors: [`Error::UnknownName`] listing the names.
     pub fn from_name(name: &str) -> Result<Method> {
-        match crate::models::common::name_key(name).as_str() {
+        match crate::math::name_key(name).as_str() {
             "smits1999" => Ok(Method::Smits1999),
             "mallett2019" | "mallettyuksel2019" => Ok(Method::Mallett2019),
             "jakob2019" | "jakobhanika2019" => Ok(Method::Jakob2019),

@@ -22,7 +22,7 @@ use super::transfer_functions::TransferFunction;
 use crate::adaptation::{ChromaticAdaptationTransform, matrix_von_kries};
 use crate::error::{Error, Result};
 use crate::models::cie_xyy::xy_to_xyz;
-use crate::models::common::{mat3, mul};
+use crate::math::{mat3, mul};
 
 /// An RGB colourspace.
 #[derive(Debug, Clone, PartialEq)]
@@ -357,7 +357,7 @@ pub fn colourspaces() -> &'static [RgbColourspace] {
 /// `"display-p3"`, `"adobe-rgb"`, `"bt709"`, `"bt2020"`, `"prophoto"`,
 /// `"acescg"`, `"aces2065-1"`.
 pub fn colourspace(name: &str) -> Result<&'static RgbColourspace> {
-    let key = crate::models::common::name_key;
+    let key = crate::math::name_key;
     let k = key(name);
     let alias = match k.as_str() {
         "p3" | "displayp3" => "displayp3",

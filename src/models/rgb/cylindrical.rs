@@ -11,7 +11,7 @@
 //!   ±1e30 so that no product overflows into ∞ − ∞ (a NaN) — far beyond any
 //!   meaningful colour.
 
-use crate::models::sdiv;
+use crate::math::sdiv;
 
 /// The hue (in turns, [0, 1]) shared by HSV and HSL, colour-science's formula.
 fn hue_turns(rgb: [f64; 3], maximum: f64, delta: f64) -> f64 {

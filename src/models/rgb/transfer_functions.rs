@@ -5,7 +5,7 @@
 //! mirrored (sign-preserving), BT.1886 clips below black as it defines.
 
 use crate::error::{Error, Result};
-use crate::models::common::spow;
+use crate::math::spow;
 
 /// A colourspace's component transfer function.
 #[derive(Debug, Clone, Copy, PartialEq)]

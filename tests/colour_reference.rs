@@ -7,13 +7,11 @@
 use prism::Error;
 use prism::colorimetry::astm_e308::{adjust_weighting_factors, tristimulus_weighting_factors};
 use prism::colorimetry::blackbody::sd_blackbody;
-use prism::colorimetry::illuminants::{
-    sd_cie_illuminant_d_series, sd_cie_standard_illuminant_a, sd_from_cct,
-};
+use prism::colorimetry::illuminants::{sd_cie_illuminant_d_series, sd_cie_standard_illuminant_a};
 use prism::colorimetry::{Observer, Tristimulus, TristimulusMethod};
 use prism::data;
 use prism::spectra::{Extrapolation, Interpolation, SampledSpectrum, SpectralShape};
-use prism::temperature::cie_d;
+use prism::temperature::cie_d::{self, sd_from_cct};
 use serde_json::Value;
 use std::sync::OnceLock;
 

@@ -13,7 +13,7 @@ use std::sync::LazyLock;
 
 use prism::Error;
 use prism::colorimetry::blackbody::sd_blackbody;
-use prism::colorimetry::illuminants::sd_from_cct;
+use prism::temperature::cie_d::sd_from_cct;
 use prism::colorimetry::{
     Observer, Tristimulus, TristimulusMethod, Xyz, XyzWeights, emissive_xyz_relative,
 };

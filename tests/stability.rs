@@ -1004,7 +1004,7 @@ fn non_finite_spectra_are_errors() {
         assert!(
             prism::colorimetry::blackbody::sd_blackbody(bad, shape(400.0, 700.0, 5.0)).is_err()
         );
-        assert!(prism::colorimetry::illuminants::sd_from_cct(bad).is_err());
+        assert!(prism::temperature::cie_d::sd_from_cct(bad).is_err());
         assert!(prism::colorimetry::illuminants::sd_cie_illuminant_d_series([bad, 0.33]).is_err());
         let t = Tristimulus::new(Observer::Cie1931, None, TristimulusMethod::Integration).unwrap();
         let sd = SampledSpectrum::constant(shape(400.0, 700.0, 5.0), 1.0).unwrap();

@@ -6,7 +6,7 @@ use std::path::Path;
 
 use prism::Error;
 use prism::colorimetry::blackbody::sd_blackbody;
-use prism::colorimetry::illuminants::sd_from_cct;
+use prism::temperature::cie_d::sd_from_cct;
 use prism::data;
 use prism::spectra::{SampledSpectrum, SpectralShape, read_csv_str};
 use serde::Deserialize;

@@ -12,11 +12,14 @@
 //!
 //! with M1 and M2 rounded to three decimals, as CIE 15 specifies, on the
 //! 300–830 nm, 5 nm basis.  The result interpolates linearly.
+//!
+//! The D-series illuminant of a correlated colour temperature goes through
+//! the daylight locus, so it lives with it:
+//! [`temperature::cie_d::sd_from_cct`](crate::temperature::cie_d::sd_from_cct).
 
 use crate::data;
 use crate::error::{Error, Result};
 use crate::spectra::{Interpolation, SampledSpectrum, SpectralShape};
-use crate::temperature::cie_d;
 
 /// The D-series illuminant with chromaticity `xy` (CIE 1931).
 pub fn sd_cie_illuminant_d_series(xy: [f64; 2]) -> Result<SampledSpectrum> {
@@ -50,23 +53,6 @@ pub fn sd_cie_illuminant_d_series(xy: [f64; 2]) -> Result<SampledSpectrum> {
         .collect();
     Ok(SampledSpectrum::new(s0.wavelengths().to_vec(), values)?
         .with_interpolation(Interpolation::Linear))
-}
-
-/// The D-series illuminant of nominal correlated colour temperature `cct` (K),
-/// 4000–25000 K.
-///
-/// The CCT is first multiplied by 1.4388 / 1.4380 (CIE 15:2018 §4.1.2: the
-/// D-series was defined when c₂ was 1.4380e-2 m·K), so `6500` gives D65's
-/// chromaticity within 1e-4.
-pub fn sd_from_cct(cct: f64) -> Result<SampledSpectrum> {
-    if !(cct.is_finite() && (4000.0..=25000.0).contains(&cct)) {
-        return Err(Error::OutOfDomain {
-            what: "D-series CCT",
-            expected: "in 4000..=25000 K (the CIE daylight locus)",
-            value: cct,
-        });
-    }
-    sd_cie_illuminant_d_series(cie_d::cct_to_xy_unchecked(cct * 1.4388 / 1.4380))
 }
 
 /// CIE standard illuminant A (CIE 15:2018 eq. 4.1), relative to 100 at 560 nm:

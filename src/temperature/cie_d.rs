@@ -10,10 +10,15 @@
 //! And the inverse, [`xy_to_cct`]: the CCT of the D-series illuminant whose
 //! chromaticity is nearest in xy (colour-science's `xy_to_CCT_CIE_D`, which
 //! minimises that distance numerically; prism solves it exactly).
+//!
+//! And the D-series illuminant of a CCT, [`sd_from_cct`]: the spectrum of
+//! its chromaticity on the locus.
 
 use super::check_finite2;
+use crate::colorimetry::illuminants::sd_cie_illuminant_d_series;
 use crate::error::{Error, Result};
 use crate::models::cie_ucs::xy_to_uv;
+use crate::spectra::SampledSpectrum;
 
 /// Lowest CCT of the daylight locus, K (CIE 15:2018).
 pub const CCT_MIN: f64 = 4000.0;
@@ -40,7 +45,7 @@ pub fn cct_to_xy(cct: f64) -> Result<[f64; 2]> {
 }
 
 /// The polynomials without the domain check (callers check their own domain).
-pub(crate) fn cct_to_xy_unchecked(cct: f64) -> [f64; 2] {
+fn cct_to_xy_unchecked(cct: f64) -> [f64; 2] {
     let t3 = cct.powi(3);
     let t2 = cct.powi(2);
     let x = if cct <= 7000.0 {
@@ -49,6 +54,25 @@ pub(crate) fn cct_to_xy_unchecked(cct: f64) -> [f64; 2] {
         -2.0064e9 / t3 + 1.9018e6 / t2 + 0.24748e3 / cct + 0.23704
     };
     [x, daylight_locus_y(x)]
+}
+
+/// The D-series illuminant (relative spectral power distribution) of nominal
+/// correlated colour temperature `cct` (K), 4000–25000 K: its chromaticity on
+/// the daylight locus, then
+/// [`sd_cie_illuminant_d_series`] (CIE 15:2018 §4.1).
+///
+/// The CCT is first multiplied by 1.4388 / 1.4380 (CIE 15:2018 §4.1.2: the
+/// D-series was defined when c₂ was 1.4380e-2 m·K), so `6500` gives D65's
+/// chromaticity within 1e-4.
+pub fn sd_from_cct(cct: f64) -> Result<SampledSpectrum> {
+    if !(cct.is_finite() && (4000.0..=25000.0).contains(&cct)) {
+        return Err(Error::OutOfDomain {
+            what: "D-series CCT",
+            expected: "in 4000..=25000 K (the CIE daylight locus)",
+            value: cct,
+        });
+    }
+    sd_cie_illuminant_d_series(cct_to_xy_unchecked(cct * 1.4388 / 1.4380))
 }
 
 /// y of the daylight locus at `x`: y = −3 x² + 2.87 x − 0.275.

@@ -18,7 +18,6 @@ use std::sync::OnceLock;
 
 use super::cmfs::Observer;
 use crate::error::{Error, Result};
-use crate::models::cie_xyy::xyz_to_xyy_with;
 
 /// Where a ray meets the spectral locus.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -58,6 +57,17 @@ fn intersect(p1: [f64; 2], p2: [f64; 2], p3: [f64; 2], p4: [f64; 2]) -> Option<[
     (range.contains(&ua) && range.contains(&ub)).then(|| [p1[0] + x21 * ua, p1[1] + y21 * ua])
 }
 
+/// CIE 1931 xy of `xyz`: x = X / (X + Y + Z), y = Y / (X + Y + Z); (0, 0)
+/// for X + Y + Z = 0 (colour-science's `XYZ_to_xy` on the CMFs).  Here, and
+/// not from `models::cie_xyy`, so that colorimetry stays below the models.
+fn chromaticity([x, y, z]: [f64; 3]) -> [f64; 2] {
+    let sum = x + y + z;
+    if sum == 0.0 {
+        return [0.0, 0.0];
+    }
+    [x / sum, y / sum]
+}
+
 /// The spectral locus in xy, one point per CMF wavelength (computed once).
 fn locus(observer: Observer) -> &'static [[f64; 2]] {
     static C1931: OnceLock<Vec<[f64; 2]>> = OnceLock::new();
@@ -70,9 +80,7 @@ fn locus(observer: Observer) -> &'static [[f64; 2]] {
         let c = observer.cmfs();
         (0..c.shape().len())
             .map(|i| {
-                let xyz = [c.x_bar()[i], c.y_bar()[i], c.z_bar()[i]];
-                let [x, y, _] = xyz_to_xyy_with(xyz, [0.0, 0.0]);
-                [x, y]
+                chromaticity([c.x_bar()[i], c.y_bar()[i], c.z_bar()[i]])
             })
             .collect()
     })

@@ -259,7 +259,21 @@ pub fn emission(rgb: [f64; 3]) -> Result<Upsampled> {
     Basis::srgb().emission(rgb)
 }
 
-pub(super) fn paper_round_trip() -> Result<RoundTrip> {
+impl RoundTrip {
+    /// The paper's pipeline for the published sRGB basis: CIE 1931 2° CMFs
+    /// (prism's 1 nm table) and tabulated CIE D65 at 380, 385, …, 780 nm, a
+    /// plain sum `X = Σ ρ S x̄ / Σ S ȳ`, and [`paper_colourspace`] (sRGB
+    /// primaries, this D65's own white, derived matrices) — the set-up of the
+    /// authors' `calc_basis.m`. The published basis is exact in it to 3.5e-8.
+    pub fn mallett2019_paper() -> &'static RoundTrip {
+        static CELL: OnceLock<RoundTrip> = OnceLock::new();
+        CELL.get_or_init(|| {
+            paper_round_trip().expect("built-in data are valid")
+        })
+    }
+}
+
+fn paper_round_trip() -> Result<RoundTrip> {
     let wavelengths = Basis::srgb().wavelengths().to_vec();
     let cmfs = Observer::Cie1931.cmfs();
     let start = cmfs.shape().start();

@@ -3,12 +3,11 @@
 //! spectrum → XYZ → RGB with its error ([`RoundTrip`], [`RoundTripError`]).
 //!
 //! Re-exported from [`crate::recovery`] and, for existing callers, from
-//! [`super::mallett2019`] and [`super::smits1999`].
+//! [`super::mallett2019`] and [`super::smits1999`].  The pipelines of those
+//! papers ([`RoundTrip::mallett2019_paper`], [`RoundTrip::smits1999`]) are
+//! built in their modules, which depend on this one and not the reverse.
 
-use std::sync::OnceLock;
-
-use crate::colorimetry::{Observer, Tristimulus, TristimulusMethod};
-use crate::data;
+use crate::colorimetry::Tristimulus;
 use crate::difference::{ParametricFactors, delta_e_cie2000};
 use crate::error::{Error, Result};
 use crate::models::cie_lab::xyz_to_lab;
@@ -131,40 +130,6 @@ impl RoundTrip {
             weights,
             colourspace: colourspace.clone(),
             white: xy_to_xyz(colourspace.whitepoint()),
-        })
-    }
-
-    /// The paper's pipeline for the published sRGB basis: CIE 1931 2° CMFs
-    /// (prism's 1 nm table) and tabulated CIE D65 at 380, 385, …, 780 nm, a
-    /// plain sum `X = Σ ρ S x̄ / Σ S ȳ`, and [`paper_colourspace`](super::mallett2019::paper_colourspace) (sRGB
-    /// primaries, this D65's own white, derived matrices) — the set-up of the
-    /// authors' `calc_basis.m`. The published basis is exact in it to 3.5e-8.
-    pub fn mallett2019_paper() -> &'static RoundTrip {
-        static CELL: OnceLock<RoundTrip> = OnceLock::new();
-        CELL.get_or_init(|| {
-            super::mallett2019::paper_round_trip().expect("built-in data are valid")
-        })
-    }
-
-    /// colour-science's round trip for Smits 1999 (`RGB_to_sd_Smits1999` →
-    /// `sd_to_XYZ` → `XYZ_to_RGB_Smits1999`): CIE 1931 2°, illuminant E,
-    /// Integration (the basis aligned linearly to the 1 nm CMFs), then
-    /// [`smits1999::colourspace`](super::smits1999::colourspace) (sRGB
-    /// primaries, white E). For spectra on
-    /// [`smits1999::WAVELENGTHS`](super::smits1999::WAVELENGTHS).
-    pub fn smits1999() -> &'static RoundTrip {
-        static CELL: OnceLock<RoundTrip> = OnceLock::new();
-        CELL.get_or_init(|| {
-            let build = || -> Result<RoundTrip> {
-                let t = Tristimulus::new(
-                    Observer::Cie1931,
-                    Some(data::illuminant("E")?),
-                    TristimulusMethod::Integration,
-                )?;
-                let template = super::smits1999::rgb_to_sd([0.5; 3])?;
-                RoundTrip::new(&t, &template, super::smits1999::colourspace())
-            };
-            build().expect("built-in data are valid")
         })
     }
 

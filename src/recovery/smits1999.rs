@@ -44,6 +44,8 @@
 use std::sync::OnceLock;
 
 pub use super::round_trip::{RoundTrip, RoundTripError, Upsampled};
+use crate::colorimetry::{Observer, Tristimulus, TristimulusMethod};
+use crate::data;
 use crate::error::{Error, Result};
 use crate::models::rgb::{RgbColourspace, TransferFunction};
 use crate::spectra::{Interpolation, SampledSpectrum, SpectralShape};
@@ -106,6 +108,29 @@ pub fn colourspace() -> &'static RgbColourspace {
         )
         .expect("sRGB primaries and E are a valid colourspace")
     })
+}
+
+impl RoundTrip {
+    /// colour-science's round trip for Smits 1999 (`RGB_to_sd_Smits1999` →
+    /// `sd_to_XYZ` → `XYZ_to_RGB_Smits1999`): CIE 1931 2°, illuminant E,
+    /// Integration (the basis aligned linearly to the 1 nm CMFs), then
+    /// [`colourspace`] (sRGB primaries, white E). For spectra on
+    /// [`WAVELENGTHS`].
+    pub fn smits1999() -> &'static RoundTrip {
+        static CELL: OnceLock<RoundTrip> = OnceLock::new();
+        CELL.get_or_init(|| {
+            let build = || -> Result<RoundTrip> {
+                let t = Tristimulus::new(
+                    Observer::Cie1931,
+                    Some(data::illuminant("E")?),
+                    TristimulusMethod::Integration,
+                )?;
+                let template = rgb_to_sd([0.5; 3])?;
+                RoundTrip::new(&t, &template, colourspace())
+            };
+            build().expect("built-in data are valid")
+        })
+    }
 }
 
 /// XYZ (white Y = 1, illuminant E) → linear RGB of [`colourspace`]:

@@ -1110,14 +1110,14 @@ impl Table {
         CELL.get_or_init(|| {
             Table::from_bytes(
                 [
-                    include_bytes!("../../data/recovery/jakob2019_srgb_r.bin"),
-                    include_bytes!("../../data/recovery/jakob2019_srgb_g.bin"),
-                    include_bytes!("../../data/recovery/jakob2019_srgb_b.bin"),
+                    include_bytes!("../../../data/recovery/jakob2019_srgb_r.bin"),
+                    include_bytes!("../../../data/recovery/jakob2019_srgb_g.bin"),
+                    include_bytes!("../../../data/recovery/jakob2019_srgb_b.bin"),
                 ],
                 [
-                    include_bytes!("../../data/recovery/jakob2019_srgb_r_tangents.bin"),
-                    include_bytes!("../../data/recovery/jakob2019_srgb_g_tangents.bin"),
-                    include_bytes!("../../data/recovery/jakob2019_srgb_b_tangents.bin"),
+                    include_bytes!("../../../data/recovery/jakob2019_srgb_r_tangents.bin"),
+                    include_bytes!("../../../data/recovery/jakob2019_srgb_g_tangents.bin"),
+                    include_bytes!("../../../data/recovery/jakob2019_srgb_b_tangents.bin"),
                 ],
             )
             .expect("the embedded Jakob 2019 sRGB table is valid")

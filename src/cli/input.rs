@@ -6,9 +6,9 @@ use std::path::Path;
 
 use prism::Error;
 use prism::colorimetry::blackbody::sd_blackbody;
-use prism::temperature::cie_d::sd_from_cct;
 use prism::data;
 use prism::spectra::{SampledSpectrum, SpectralShape, read_csv_str};
+use prism::temperature::cie_d::sd_from_cct;
 use serde::Deserialize;
 
 use super::{CliError, CliResult};

@@ -79,9 +79,7 @@ fn locus(observer: Observer) -> &'static [[f64; 2]] {
     cell.get_or_init(|| {
         let c = observer.cmfs();
         (0..c.shape().len())
-            .map(|i| {
-                chromaticity([c.x_bar()[i], c.y_bar()[i], c.z_bar()[i]])
-            })
+            .map(|i| chromaticity([c.x_bar()[i], c.y_bar()[i], c.z_bar()[i]]))
             .collect()
     })
 }

@@ -267,9 +267,7 @@ impl RoundTrip {
     /// authors' `calc_basis.m`. The published basis is exact in it to 3.5e-8.
     pub fn mallett2019_paper() -> &'static RoundTrip {
         static CELL: OnceLock<RoundTrip> = OnceLock::new();
-        CELL.get_or_init(|| {
-            paper_round_trip().expect("built-in data are valid")
-        })
+        CELL.get_or_init(|| paper_round_trip().expect("built-in data are valid"))
     }
 }
 

@@ -21,8 +21,8 @@ use glam::DMat3;
 use super::transfer_functions::TransferFunction;
 use crate::adaptation::{ChromaticAdaptationTransform, matrix_von_kries};
 use crate::error::{Error, Result};
-use crate::models::cie_xyy::xy_to_xyz;
 use crate::math::{mat3, mul};
+use crate::models::cie_xyy::xy_to_xyz;
 
 /// An RGB colourspace.
 #[derive(Debug, Clone, PartialEq)]

@@ -8,11 +8,11 @@
 use prism::adaptation::{ChromaticAdaptationTransform, adapt, matrix_von_kries};
 use prism::colorimetry::Observer;
 use prism::colorimetry::dominant;
+use prism::math::rows;
 use prism::models::cie_lab::{lab_to_lch, lab_to_xyz, lch_to_lab, xyz_to_lab};
 use prism::models::cie_luv::{lch_to_luv, luv_to_lch, luv_to_xyz, xyz_to_luv};
 use prism::models::cie_ucs::{uv_prime_to_xy, uv_to_xy, xy_to_uv, xy_to_uv_prime};
 use prism::models::cie_xyy::{xy_to_xyz, xyy_to_xyz, xyz_to_xyy_with};
-use prism::math::rows;
 use prism::models::rgb::cmyk::{cmy_to_cmyk, cmy_to_rgb, cmyk_to_cmy, rgb_to_cmy};
 use prism::models::rgb::cylindrical::{hsl_to_rgb, hsv_to_rgb, rgb_to_hsl, rgb_to_hsv};
 use prism::models::rgb::{TransferFunction, colourspace, normalised_primary_matrix};

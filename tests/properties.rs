@@ -13,13 +13,13 @@ use std::sync::LazyLock;
 
 use prism::Error;
 use prism::colorimetry::blackbody::sd_blackbody;
-use prism::temperature::cie_d::sd_from_cct;
 use prism::colorimetry::{
     Observer, Tristimulus, TristimulusMethod, Xyz, XyzWeights, emissive_xyz_relative,
 };
 use prism::data;
 use prism::spectra::{Extrapolation, Interpolation, SampledSpectrum, SpectralShape, read_csv_str};
 use prism::temperature::cie_d;
+use prism::temperature::cie_d::sd_from_cct;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 

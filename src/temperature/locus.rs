@@ -143,7 +143,7 @@ impl NearestIndex {
     }
 
     /// First index of the minimum distance in `lo..hi`.
-    fn nearest_scan(&self, p: [f64; 2], lo: usize, hi: usize) -> usize {
+    pub(super) fn nearest_scan(&self, p: [f64; 2], lo: usize, hi: usize) -> usize {
         let mut best = lo;
         let mut best_d = self.dist(lo, p);
         for i in lo + 1..hi {
@@ -264,51 +264,16 @@ pub fn planckian_locus_nearest(uv: [f64; 2]) -> Result<CctDuv> {
     Ok(CctDuv { cct, duv })
 }
 
+/// The 0.5-mired table's search index (for the search tests, which also
+/// check Ohno 2013's table and live there).
+#[cfg(test)]
+pub(super) fn mired_index() -> &'static NearestIndex {
+    &mired_locus().index
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// A small deterministic generator (PCG-like LCG), uniform in [0, 1).
-    fn lcg(state: &mut u64) -> f64 {
-        *state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (*state >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    /// Both searches equal a full scan: on the 0.5-mired table and on Ohno
-    /// 2013's 6849-row table, for points within 0.06 of the locus (the fast
-    /// path's region, by construction along the normal), anywhere in a box
-    /// around the locus, and on table rows themselves (ties).
-    #[test]
-    fn searches_equal_full_scan() {
-        let mut state = 12345u64;
-        let tables: [&NearestIndex; 2] =
-            [&mired_locus().index, crate::temperature::ohno2013::index()];
-        for idx in tables {
-            let n = idx.len();
-            for _ in 0..4000 {
-                let k = ((lcg(&mut state) * (n - 1) as f64) as usize).min(n - 2);
-                let (du, dv) = (idx.u()[k + 1] - idx.u()[k], idx.v()[k + 1] - idx.v()[k]);
-                let h = du.hypot(dv);
-                let d = 0.12 * lcg(&mut state) - 0.06;
-                let p = [idx.u()[k] - d * dv / h, idx.v()[k] + d * du / h];
-                let full = idx.nearest_scan(p, 0, n);
-                assert_eq!(idx.nearest(p), full, "{p:?}");
-                assert_eq!(idx.nearest_pruned(p), full, "{p:?}");
-            }
-            for _ in 0..1000 {
-                let p = [0.1 + 0.4 * lcg(&mut state), 0.2 + 0.2 * lcg(&mut state)];
-                let full = idx.nearest_scan(p, 0, n);
-                assert_eq!(idx.nearest(p), full, "{p:?}");
-                assert_eq!(idx.nearest_pruned(p), full, "{p:?}");
-            }
-            for i in (0..n).step_by(7) {
-                let p = [idx.u()[i], idx.v()[i]];
-                assert_eq!(idx.nearest(p), idx.nearest_scan(p, 0, n));
-            }
-        }
-    }
 
     #[test]
     fn on_the_locus_the_distance_is_zero() {

@@ -248,7 +248,49 @@ pub fn cct_to_xy(cct: f64, duv: f64) -> Result<[f64; 2]> {
 
 #[cfg(test)]
 mod tests {
+    use super::super::locus::mired_index;
     use super::*;
+
+    /// A small deterministic generator (PCG-like LCG), uniform in [0, 1).
+    fn lcg(state: &mut u64) -> f64 {
+        *state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (*state >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// Both searches equal a full scan: on the 0.5-mired table and on Ohno
+    /// 2013's 6849-row table, for points within 0.06 of the locus (the fast
+    /// path's region, by construction along the normal), anywhere in a box
+    /// around the locus, and on table rows themselves (ties).
+    #[test]
+    fn searches_equal_full_scan() {
+        let mut state = 12345u64;
+        let tables: [&NearestIndex; 2] = [mired_index(), index()];
+        for idx in tables {
+            let n = idx.len();
+            for _ in 0..4000 {
+                let k = ((lcg(&mut state) * (n - 1) as f64) as usize).min(n - 2);
+                let (du, dv) = (idx.u()[k + 1] - idx.u()[k], idx.v()[k + 1] - idx.v()[k]);
+                let h = du.hypot(dv);
+                let d = 0.12 * lcg(&mut state) - 0.06;
+                let p = [idx.u()[k] - d * dv / h, idx.v()[k] + d * du / h];
+                let full = idx.nearest_scan(p, 0, n);
+                assert_eq!(idx.nearest(p), full, "{p:?}");
+                assert_eq!(idx.nearest_pruned(p), full, "{p:?}");
+            }
+            for _ in 0..1000 {
+                let p = [0.1 + 0.4 * lcg(&mut state), 0.2 + 0.2 * lcg(&mut state)];
+                let full = idx.nearest_scan(p, 0, n);
+                assert_eq!(idx.nearest(p), full, "{p:?}");
+                assert_eq!(idx.nearest_pruned(p), full, "{p:?}");
+            }
+            for i in (0..n).step_by(7) {
+                let p = [idx.u()[i], idx.v()[i]];
+                assert_eq!(idx.nearest(p), idx.nearest_scan(p, 0, n));
+            }
+        }
+    }
 
     #[test]
     fn table_has_colour_sciences_length_and_ends() {

@@ -1,9 +1,26 @@
 //! prism — spectral colour science.
 //!
-//! Data flows one way: [`spectra`] (sampled spectra, their grids and
-//! interpolation) and [`data`] (the embedded CIE tables) feed [`colorimetry`]
-//! (spectrum → CIE XYZ), on which colour models and the renderer build.
-//! See `docs/DESIGN.md`.
+//! # Layers
+//!
+//! The modules form layers, bottom first; a module imports only from the
+//! layers below its own (`tests/layering.rs` checks this, and that no two
+//! files import from each other):
+//!
+//! | layer | modules | what |
+//! |---|---|---|
+//! | L0 | [`error`], [`math`], [`simd`] | the error type, generic numeric helpers, CPU dispatch |
+//! | L1 | [`spectra`] | sampled spectra, spectral shapes, interpolation, CSV |
+//! | L2 | [`data`] | the embedded CIE tables |
+//! | L3 | [`colorimetry`] | observers, spectrum → XYZ, blackbody, illuminants from xy, dominant wavelength |
+//! | L4 | [`adaptation`] | chromatic adaptation |
+//! | L5 | [`models`] | XYZ ↔ xyY, UCS, Lab, Luv, RGB colourspaces |
+//! | L6 | [`temperature`], [`difference`] | CCT and the daylight locus (D-series from a CCT); colour difference |
+//! | L7 | [`recovery`] | RGB → spectrum |
+//! | L8 | `io`, `report` | image and spectrum files; XYZ → every reported value |
+//! | L9 | [`render`] | the spectral Phong renderer |
+//! | L10 | `cli` | the `prism` command line (the binary, not the library) |
+//!
+//! `ARCHITECTURE.md` gives the reasons and the data's way through them.
 
 pub mod adaptation;
 pub mod colorimetry;

@@ -647,7 +647,7 @@ fn paths_in(code: &str) -> Vec<Found> {
             continue;
         }
         let inside: Vec<String> = inline.iter().map(|(n, _)| n.clone()).collect();
-        if t == "use" && !toks.get(i.wrapping_sub(1)).is_some_and(|x| x.1 == "::") {
+        if t == "use" && toks.get(i.wrapping_sub(1)).is_none_or(|x| x.1 != "::") {
             // A `use` declaration up to its `;`.
             let start = toks[i].0;
             let end = toks[i..]

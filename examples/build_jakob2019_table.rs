@@ -174,10 +174,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("built in {build:.1} s");
     for (l, suffix) in ["r", "g", "b"].iter().enumerate() {
         for (path, bytes) in [
-            (part_path(&base, suffix), table.part_to_bytes(l)),
+            (part_path(&base, suffix), table.part_to_bytes(l)?),
             (
                 part_path(&base, &format!("{suffix}_tangents")),
-                table.tangents_to_bytes(l),
+                table.tangents_to_bytes(l)?,
             ),
         ] {
             std::fs::write(&path, &bytes)?;
@@ -210,7 +210,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     c[l] = z;
                     c[(l + 1) % 3] = xy[i] as f64 * z;
                     c[(l + 2) % 3] = xy[jj] as f64 * z;
-                    let node = back.node(l, k, jj, i).map(f64::from);
+                    let node = back.node(l, k, jj, i).unwrap().map(f64::from);
                     let e = fitter.delta_e(&Coefficients::from_normalised(node), c);
                     node_sum += e;
                     if e > node_max {

@@ -82,7 +82,7 @@ fn out_of_gamut() -> Vec<(String, [f64; 3])> {
     // Monochromatic light at λ (CIE 1931), scaled to largest component 1.
     let cmfs = Observer::Cie1931.cmfs();
     for l in [450usize, 470, 490, 510, 530, 550, 570, 590, 610, 630] {
-        let xyz = [0, 1, 2].map(|c| cmfs.component(c)[l - 360]);
+        let xyz = cmfs.components().map(|c| c[l - 360]);
         let c = srgb.xyz_to_rgb(xyz);
         let m = c.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         v.push((format!("{l} nm"), c.map(|x| x / m)));

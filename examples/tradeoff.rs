@@ -188,7 +188,8 @@ impl Naive {
             .zip(&s)
             .map(|(&l, &s)| {
                 let k = (l - start).round() as usize;
-                [0, 1, 2].map(|c| cmfs.component(c).get(k).copied().unwrap_or(0.0) * s * step)
+                cmfs.components()
+                    .map(|c| c.get(k).copied().unwrap_or(0.0) * s * step)
             })
             .collect();
         if illuminant.is_some() {

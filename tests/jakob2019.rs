@@ -121,11 +121,11 @@ fn embedded_table_is_the_documented_format() {
     assert_eq!(t.scale()[0], 0.0);
     assert_eq!(t.scale()[63], 1.0);
     for l in 0..3 {
-        let bytes = t.part_to_bytes(l);
+        let bytes = t.part_to_bytes(l).unwrap();
         assert_eq!(bytes.len(), 20 + 8 * 64 + 12 * 64 * 64 * 64);
         assert!(bytes.len() < 5 * 1024 * 1024);
         assert_eq!(&bytes[0..4], b"PJH3");
-        let tangents = t.tangents_to_bytes(l);
+        let tangents = t.tangents_to_bytes(l).unwrap();
         assert_eq!(tangents.len(), 12 + 18 * 64 * 64 * 64);
         assert!(tangents.len() < 5 * 1024 * 1024);
         assert_eq!(&tangents[0..4], b"PJT1");
@@ -143,12 +143,12 @@ fn embedded_table_is_the_documented_format() {
         c[l] = z;
         c[(l + 1) % 3] = t.xy_nodes()[i] as f64 * z;
         c[(l + 2) % 3] = t.xy_nodes()[j] as f64 * z;
-        let node = Coefficients::from_normalised(t.node(l, k, j, i).map(f64::from));
+        let node = Coefficients::from_normalised(t.node(l, k, j, i).unwrap().map(f64::from));
         assert!(f.delta_e(&node, c) < 1e-3, "node {l} {k} {j} {i}");
     }
     // Corrupt input is an error, not a panic.
-    let parts = [0, 1, 2].map(|l| t.part_to_bytes(l));
-    let tangents = [0, 1, 2].map(|l| t.tangents_to_bytes(l));
+    let parts = [0, 1, 2].map(|l| t.part_to_bytes(l).unwrap());
+    let tangents = [0, 1, 2].map(|l| t.tangents_to_bytes(l).unwrap());
     let [p0, p1, p2] = [&parts[0][..], &parts[1], &parts[2]];
     let [t0, t1, t2] = [&tangents[0][..], &tangents[1], &tangents[2]];
     assert_eq!(&Table::from_bytes([p0, p1, p2], [t0, t1, t2]).unwrap(), t);
@@ -178,7 +178,7 @@ fn stored_tangents_are_the_fits_derivatives() {
         (0, 12, 5, 5),
         (1, 50, 40, 2),
     ] {
-        let bytes = t.tangents_to_bytes(l);
+        let bytes = t.tangents_to_bytes(l).unwrap();
         let idx = (k * n + j) * n + i;
         let stored = |axis: usize, q: usize| {
             let o = 12 + 18 * idx + 6 * axis + 2 * q;
@@ -186,7 +186,7 @@ fn stored_tangents_are_the_fits_derivatives() {
         };
         let node_v = [t.xy_nodes()[i], t.xy_nodes()[j], t.scale()[k]].map(f64::from);
         let at = [i, j, k];
-        let start = Coefficients::from_normalised(t.node(l, k, j, i).map(f64::from));
+        let start = Coefficients::from_normalised(t.node(l, k, j, i).unwrap().map(f64::from));
         let g = |v: [f64; 3]| {
             let (x, y, z) = (v[0], v[1], v[2]);
             let mut rgb = [0.0; 3];

@@ -968,8 +968,7 @@ fn check_batch(
         // The scale of the dot products: Σ |W_i| |v_i| (at least 100 max |v|).
         let magnitude = (0..3)
             .map(|c| {
-                weights
-                    .component(c)
+                weights.components()[c]
                     .iter()
                     .zip(v)
                     .map(|(w, x)| (w * x).abs())

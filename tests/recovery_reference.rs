@@ -556,7 +556,7 @@ fn mallett_spectra_match_colour() {
         let mut rgb = [0.0; 3];
         rgb[j] = 1.0;
         let sd = mallett2019::rgb_to_sd(rgb).unwrap();
-        assert_eq!(sd.values(), basis.component(j));
+        assert_eq!(Some(sd.values()), basis.component(j));
     }
     let mut out = vec![0.0; 81];
     basis.values_into([0.3, 0.6, 0.1], &mut out).unwrap();
@@ -731,7 +731,7 @@ fn mallett_emission() {
     }
     // XYZ of an emitter: Σ E x̄ / Σ D65 ȳ (D65 as the reference white).
     let cmfs = Observer::Cie1931.cmfs();
-    let bar = |c: usize, w: f64| cmfs.component(c)[(w - 360.0).round() as usize];
+    let bar = |c: usize, w: f64| cmfs.components()[c][(w - 360.0).round() as usize];
     let wl = white.spectrum.wavelengths();
     let norm: f64 = wl
         .iter()

@@ -1198,8 +1198,7 @@ fn tristimulus_batch_f32_storage_error_at_1nm() {
     for (k, r) in spectra.iter().enumerate() {
         for c in 0..3 {
             let (x64, x32) = (a[k].to_array()[c], b[k].to_array()[c]);
-            let abs: f64 = w
-                .component(c)
+            let abs: f64 = w.components()[c]
                 .iter()
                 .zip(r)
                 .map(|(w, r)| (w * r).abs())

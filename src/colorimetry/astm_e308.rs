@@ -55,7 +55,7 @@ pub fn tristimulus_weighting_factors(
     }
     let s = illuminant.align(grid)?;
     let offset = (start - lo).round() as usize;
-    let comps = [0, 1, 2].map(|c| &cmfs.component(c)[offset..offset + grid.len()]);
+    let comps = cmfs.components().map(|c| &c[offset..offset + grid.len()]);
     let mut w = weighting_factors(comps, s.values(), interval);
     let k = match k {
         Some(k) => k,

@@ -75,9 +75,14 @@ impl ColourMatchingFunctions {
         self.shape
     }
 
-    /// x̄ (index 0), ȳ (1) or z̄ (2).
-    pub fn component(&self, i: usize) -> &[f64] {
-        &self.xyz[i]
+    /// x̄ (index 0), ȳ (1) or z̄ (2); `None` for any other index.
+    pub fn component(&self, i: usize) -> Option<&[f64]> {
+        self.xyz.get(i).map(Vec::as_slice)
+    }
+
+    /// [x̄, ȳ, z̄].
+    pub fn components(&self) -> [&[f64]; 3] {
+        self.xyz.each_ref().map(Vec::as_slice)
     }
 
     /// x̄.
@@ -93,5 +98,20 @@ impl ColourMatchingFunctions {
     /// z̄.
     pub fn z_bar(&self) -> &[f64] {
         &self.xyz[2]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn components_by_index_and_all_three() {
+        let c = Observer::Cie1931.cmfs();
+        assert_eq!(c.component(0), Some(c.x_bar()));
+        assert_eq!(c.component(2), Some(c.z_bar()));
+        assert_eq!(c.component(3), None);
+        assert_eq!(c.component(usize::MAX), None);
+        assert_eq!(c.components(), [c.x_bar(), c.y_bar(), c.z_bar()]);
     }
 }

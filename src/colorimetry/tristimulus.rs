@@ -304,7 +304,7 @@ impl Tristimulus {
         let raw = self.e2022_10nm.get_or_init(|| {
             let cmfs = self.observer.cmfs();
             let n = practice.len();
-            let comps = [0, 1, 2].map(|c| &cmfs.component(c)[..n]);
+            let comps = cmfs.components().map(|c| &c[..n]);
             astm_e308::weighting_factors(comps, &self.illuminant[..n], 10)
         });
         let band = 10.0;
@@ -352,9 +352,14 @@ impl XyzWeights {
         &self.wavelengths
     }
 
-    /// W_x (0), W_y (1) or W_z (2).
-    pub fn component(&self, i: usize) -> &[f64] {
-        &self.w[i]
+    /// W_x (0), W_y (1) or W_z (2); `None` for any other index.
+    pub fn component(&self, i: usize) -> Option<&[f64]> {
+        self.w.get(i).map(Vec::as_slice)
+    }
+
+    /// [W_x, W_y, W_z].
+    pub fn components(&self) -> [&[f64]; 3] {
+        self.w.each_ref().map(Vec::as_slice)
     }
 
     /// Number of bands.
@@ -503,4 +508,21 @@ pub fn emissive_xyz_absolute(
     method: TristimulusMethod,
 ) -> Result<Xyz> {
     Tristimulus::new(observer, None, method)?.xyz_with_k(sd, KM)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn weights_by_index_and_all_three() {
+        let t = Tristimulus::new(Observer::Cie1931, None, TristimulusMethod::Integration).unwrap();
+        let wavelengths: Vec<f64> = (0..31).map(|i| 400.0 + 10.0 * i as f64).collect();
+        let w = t.weights(&wavelengths, Interpolation::Auto).unwrap();
+        let all = w.components();
+        assert_eq!(w.component(1), Some(all[1]));
+        assert_eq!(all[2].len(), 31);
+        assert_eq!(w.component(3), None);
+        assert_eq!(w.component(usize::MAX), None);
+    }
 }

@@ -127,12 +127,9 @@ impl Basis {
         &self.wavelengths
     }
 
-    /// B_r (0), B_g (1) or B_b (2).
-    ///
-    /// # Panics
-    /// If `i > 2`.
-    pub fn component(&self, i: usize) -> &[f64] {
-        &self.components[i]
+    /// B_r (0), B_g (1) or B_b (2); `None` for any other index.
+    pub fn component(&self, i: usize) -> Option<&[f64]> {
+        self.components.get(i).map(Vec::as_slice)
     }
 
     /// `r · B_r + g · B_g + b · B_b` into `out` (one value per wavelength),
@@ -276,11 +273,11 @@ fn paper_round_trip() -> Result<RoundTrip> {
     let cmfs = Observer::Cie1931.cmfs();
     let start = cmfs.shape().start();
     let d65 = data::illuminant("D65")?.sample(&wavelengths)?;
-    let mut weights = [0, 1, 2].map(|c| {
+    let mut weights = cmfs.components().map(|bar| {
         wavelengths
             .iter()
             .zip(&d65)
-            .map(|(w, s)| cmfs.component(c)[(w - start).round() as usize] * s)
+            .map(|(w, s)| bar[(w - start).round() as usize] * s)
             .collect::<Vec<f64>>()
     });
     let white = weights.each_ref().map(|w| w.iter().sum::<f64>());
@@ -311,9 +308,20 @@ mod tests {
         assert_eq!(b.wavelengths()[0], 380.0);
         assert_eq!(b.wavelengths()[80], 780.0);
         for i in 0..81 {
-            let s: f64 = (0..3).map(|j| b.component(j)[i]).sum();
+            let s: f64 = (0..3).map(|j| b.component(j).unwrap()[i]).sum();
             assert!((s - 1.0).abs() < 1e-5, "row {i} sums to {s}");
         }
+    }
+
+    #[test]
+    fn accessors_by_index_are_none_out_of_range() {
+        let b = Basis::srgb();
+        assert_eq!(b.component(2).map(<[f64]>::len), Some(81));
+        assert_eq!(b.component(3), None);
+        let rt = RoundTrip::mallett2019_paper();
+        assert_eq!(rt.weights(1).map(<[f64]>::len), Some(81));
+        assert_eq!(rt.weights(3), None);
+        assert_eq!(RoundTrip::smits1999().weights(usize::MAX), None);
     }
 
     #[test]

@@ -111,7 +111,9 @@ impl RoundTrip {
         colourspace: &RgbColourspace,
     ) -> Result<RoundTrip> {
         let w = tristimulus.weights_like(template)?;
-        let weights = [0, 1, 2].map(|c| w.component(c).iter().map(|v| v / 100.0).collect());
+        let weights = w
+            .components()
+            .map(|c| c.iter().map(|v| v / 100.0).collect());
         RoundTrip::from_weights(template.wavelengths().to_vec(), weights, colourspace)
     }
 
@@ -138,12 +140,9 @@ impl RoundTrip {
         &self.wavelengths
     }
 
-    /// W_x (0), W_y (1) or W_z (2).
-    ///
-    /// # Panics
-    /// If `i > 2`.
-    pub fn weights(&self, i: usize) -> &[f64] {
-        &self.weights[i]
+    /// W_x (0), W_y (1) or W_z (2); `None` for any other index.
+    pub fn weights(&self, i: usize) -> Option<&[f64]> {
+        self.weights.get(i).map(Vec::as_slice)
     }
 
     /// The colourspace RGB comes back in.

@@ -54,8 +54,8 @@ fn kernel() -> &'static Kernel {
             let l = (START_NM + i as f64) * 1e-9;
             kern.l[i] = l;
             kern.a[i] = C1 * l.powf(-5.0) / PI;
-            for (c, row) in kern.xyz.iter_mut().enumerate() {
-                row[i] = cmfs.component(c)[first + i];
+            for (row, bar) in kern.xyz.iter_mut().zip(cmfs.components()) {
+                row[i] = bar[first + i];
             }
         }
         let sum_y: f64 = kern.xyz[1].iter().map(|y| y * 100.0).sum();

@@ -328,7 +328,7 @@ impl Table {
         let (l, rgb) = Self::largest_of(rgb.map(|v| negate(v) + offset));
         let z = rgb[l];
         if z <= 1e-10 {
-            return Prepared::Fixed(self.node(l, 0, 0, 0).map(negate));
+            return Prepared::Fixed(self.coefficients[l][0].map(negate));
         }
         let (x, y) = (rgb[(l + 1) % 3] / z, rgb[(l + 2) % 3] / z);
         let n = self.resolution;
@@ -466,7 +466,9 @@ mod tests {
         let n = table.resolution;
         let v = |i: usize| table.xy_nodes()[i] as f64;
         let z = table.scale()[k] as f64;
-        let f = |i: usize| at_samples(table.node(l, k, j, i).map(f64::from)).map(|q| q * z.sqrt());
+        let f = |i: usize| {
+            at_samples(table.node(l, k, j, i).unwrap().map(f64::from)).map(|q| q * z.sqrt())
+        };
         let tangent = |i: usize| {
             let node = &table.nodes[l][(k * n + j) * n + i];
             let s = v((i + 1).min(n - 1)) - v(i.saturating_sub(1));
@@ -534,7 +536,7 @@ mod tests {
             for corner in 0..8 {
                 let (a, b, c) = (corner & 1, (corner >> 1) & 1, corner >> 2);
                 let zc = table.scale()[k + c] as f64;
-                let v = at_samples(table.node(l, k + c, j + b, i + a).map(f64::from))
+                let v = at_samples(table.node(l, k + c, j + b, i + a).unwrap().map(f64::from))
                     .map(|q| q * zc.sqrt());
                 for q in 0..3 {
                     lo[q] = lo[q].min(v[q]);

@@ -315,10 +315,27 @@ impl Table {
         &self.xy_axis.nodes
     }
 
-    /// Normalised coefficients of node (l, k, j, i).
-    pub fn node(&self, l: usize, k: usize, j: usize, i: usize) -> [f32; 3] {
+    /// Normalised coefficients of node (l, k, j, i): largest channel l
+    /// (0 = R, 1 = G, 2 = B) at z = [`scale`](Self::scale)`[k]`,
+    /// y = [`xy_nodes`](Self::xy_nodes)`[j]`, x = `xy_nodes[i]`; `None` when
+    /// l > 2 or an index is not below the resolution.
+    pub fn node(&self, l: usize, k: usize, j: usize, i: usize) -> Option<[f32; 3]> {
         let n = self.resolution;
-        self.coefficients[l][(k * n + j) * n + i]
+        let inside = l < 3 && k < n && j < n && i < n;
+        inside.then(|| self.coefficients[l][(k * n + j) * n + i])
+    }
+
+    /// `Ok(l)` for a largest channel 0, 1 or 2.
+    pub(super) fn check_channel(l: usize) -> Result<usize> {
+        if l < 3 {
+            Ok(l)
+        } else {
+            Err(Error::OutOfDomain {
+                what: "Jakob 2019 table largest channel",
+                expected: "0 (R), 1 (G) or 2 (B)",
+                value: l as f64,
+            })
+        }
     }
 }
 

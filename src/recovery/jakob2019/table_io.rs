@@ -52,7 +52,10 @@ impl Table {
     /// | 20 | n × f32 | z nodes ([`z_scale`]) |
     /// | 20 + 4n | n × f32 | x, y nodes |
     /// | 20 + 8n | n³ × 3 × f32 | normalised (a, b, c), index (k · n + j) · n + i |
-    pub fn part_to_bytes(&self, l: usize) -> Vec<u8> {
+    ///
+    /// Errors: `l` > 2 ([`Error::OutOfDomain`]).
+    pub fn part_to_bytes(&self, l: usize) -> Result<Vec<u8>> {
+        let l = Table::check_channel(l)?;
         let n = self.resolution;
         let mut out = Vec::with_capacity(HEADER_LEN + 8 * n + 12 * n * n * n);
         out.extend_from_slice(&MAGIC);
@@ -68,7 +71,7 @@ impl Table {
                 out.extend_from_slice(&v.to_le_bytes());
             }
         }
-        out
+        Ok(out)
     }
 
     /// The tangents of largest channel `l`, little-endian:
@@ -79,7 +82,10 @@ impl Table {
     /// | 4 | u32 | resolution n |
     /// | 8 | u32 | largest channel l |
     /// | 12 | n³ × 9 × f16 | per node (index as the part's): for x, y, z, the tangent of q √z, q = the quadratic at the [`SAMPLE_WAVELENGTHS`] ([`tangent_slopes`]) |
-    pub fn tangents_to_bytes(&self, l: usize) -> Vec<u8> {
+    ///
+    /// Errors: `l` > 2 ([`Error::OutOfDomain`]).
+    pub fn tangents_to_bytes(&self, l: usize) -> Result<Vec<u8>> {
+        let l = Table::check_channel(l)?;
         let n = self.resolution;
         let mut out = Vec::with_capacity(TANGENT_HEADER_LEN + 18 * n * n * n);
         out.extend_from_slice(&TANGENT_MAGIC);
@@ -92,7 +98,7 @@ impl Table {
                 }
             }
         }
-        out
+        Ok(out)
     }
 
     /// Parse the three parts (largest channel R, G, B) written by
@@ -167,5 +173,28 @@ impl Table {
                 .collect();
         }
         Table::from_parts(resolution, coefficients, slopes)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn indices_out_of_range_are_none_or_errors() {
+        let t = Table::srgb();
+        let n = t.resolution();
+        assert!(t.node(2, n - 1, n - 1, n - 1).is_some());
+        for (l, k, j, i) in [(3, 0, 0, 0), (0, n, 0, 0), (0, 0, n, 0), (0, 0, 0, n)] {
+            assert_eq!(t.node(l, k, j, i), None, "{l} {k} {j} {i}");
+        }
+        assert_eq!(t.node(usize::MAX, 0, 0, 0), None);
+        for l in [3, usize::MAX] {
+            assert!(matches!(t.part_to_bytes(l), Err(Error::OutOfDomain { .. })));
+            assert!(matches!(
+                t.tangents_to_bytes(l),
+                Err(Error::OutOfDomain { .. })
+            ));
+        }
     }
 }

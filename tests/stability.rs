@@ -995,7 +995,7 @@ fn non_finite_spectra_are_errors() {
         assert!(
             prism::colorimetry::blackbody::sd_blackbody(bad, shape(400.0, 700.0, 5.0)).is_err()
         );
-        assert!(prism::colorimetry::illuminants::sd_from_cct(bad).is_err());
+        assert!(prism::temperature::cie_d::sd_from_cct(bad).is_err());
         assert!(prism::colorimetry::illuminants::sd_cie_illuminant_d_series([bad, 0.33]).is_err());
         let t = Tristimulus::new(Observer::Cie1931, None, TristimulusMethod::Integration).unwrap();
         let sd = SampledSpectrum::constant(shape(400.0, 700.0, 5.0), 1.0).unwrap();
@@ -1189,8 +1189,7 @@ fn tristimulus_batch_f32_storage_error_at_1nm() {
     for (k, r) in spectra.iter().enumerate() {
         for c in 0..3 {
             let (x64, x32) = (a[k].to_array()[c], b[k].to_array()[c]);
-            let abs: f64 = w
-                .component(c)
+            let abs: f64 = w.components()[c]
                 .iter()
                 .zip(r)
                 .map(|(w, r)| (w * r).abs())

@@ -127,12 +127,9 @@ impl Basis {
         &self.wavelengths
     }
 
-    /// B_r (0), B_g (1) or B_b (2).
-    ///
-    /// # Panics
-    /// If `i > 2`.
-    pub fn component(&self, i: usize) -> &[f64] {
-        &self.components[i]
+    /// B_r (0), B_g (1) or B_b (2); `None` for any other index.
+    pub fn component(&self, i: usize) -> Option<&[f64]> {
+        self.components.get(i).map(Vec::as_slice)
     }
 
     /// `r · B_r + g · B_g + b · B_b` into `out` (one value per wavelength),
@@ -259,16 +256,28 @@ pub fn emission(rgb: [f64; 3]) -> Result<Upsampled> {
     Basis::srgb().emission(rgb)
 }
 
-pub(super) fn paper_round_trip() -> Result<RoundTrip> {
+impl RoundTrip {
+    /// The paper's pipeline for the published sRGB basis: CIE 1931 2° CMFs
+    /// (prism's 1 nm table) and tabulated CIE D65 at 380, 385, …, 780 nm, a
+    /// plain sum `X = Σ ρ S x̄ / Σ S ȳ`, and [`paper_colourspace`] (sRGB
+    /// primaries, this D65's own white, derived matrices) — the set-up of the
+    /// authors' `calc_basis.m`. The published basis is exact in it to 3.5e-8.
+    pub fn mallett2019_paper() -> &'static RoundTrip {
+        static CELL: OnceLock<RoundTrip> = OnceLock::new();
+        CELL.get_or_init(|| paper_round_trip().expect("built-in data are valid"))
+    }
+}
+
+fn paper_round_trip() -> Result<RoundTrip> {
     let wavelengths = Basis::srgb().wavelengths().to_vec();
     let cmfs = Observer::Cie1931.cmfs();
     let start = cmfs.shape().start();
     let d65 = data::illuminant("D65")?.sample(&wavelengths)?;
-    let mut weights = [0, 1, 2].map(|c| {
+    let mut weights = cmfs.components().map(|bar| {
         wavelengths
             .iter()
             .zip(&d65)
-            .map(|(w, s)| cmfs.component(c)[(w - start).round() as usize] * s)
+            .map(|(w, s)| bar[(w - start).round() as usize] * s)
             .collect::<Vec<f64>>()
     });
     let white = weights.each_ref().map(|w| w.iter().sum::<f64>());
@@ -299,9 +308,20 @@ mod tests {
         assert_eq!(b.wavelengths()[0], 380.0);
         assert_eq!(b.wavelengths()[80], 780.0);
         for i in 0..81 {
-            let s: f64 = (0..3).map(|j| b.component(j)[i]).sum();
+            let s: f64 = (0..3).map(|j| b.component(j).unwrap()[i]).sum();
             assert!((s - 1.0).abs() < 1e-5, "row {i} sums to {s}");
         }
+    }
+
+    #[test]
+    fn accessors_by_index_are_none_out_of_range() {
+        let b = Basis::srgb();
+        assert_eq!(b.component(2).map(<[f64]>::len), Some(81));
+        assert_eq!(b.component(3), None);
+        let rt = RoundTrip::mallett2019_paper();
+        assert_eq!(rt.weights(1).map(<[f64]>::len), Some(81));
+        assert_eq!(rt.weights(3), None);
+        assert_eq!(RoundTrip::smits1999().weights(usize::MAX), None);
     }
 
     #[test]

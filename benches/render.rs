@@ -10,7 +10,7 @@ use std::path::Path;
 use std::time::Duration;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use prism::render::frame::render;
+use prism::render::pipeline::render;
 use prism::render::scene::Scene;
 
 const WIDTH: u32 = 1920;

@@ -26,7 +26,7 @@
 //!   ΔE2000 per pixel (linear sRGB → XYZ → CIELAB, white D65, as
 //!   tests/render.rs); `rgb` mode against the reference clipped to [0, 1]
 //!   (what fixed-function GL's clamped framebuffer can hold). Time per
-//!   frame (`render::frame::render`, both cores, median of 5 repeats of at
+//!   frame (`render::pipeline::render`, both cores, median of 5 repeats of at
 //!   least 50 ms each).
 //! * **upsampling**: `recovery::upsample` over the 17³ sRGB grid, round-trip
 //!   ΔE2000 in each method's own pipeline; time per conversion of the
@@ -50,7 +50,7 @@ use prism::models::cie_lab::xyz_to_lab;
 use prism::recovery::jakob2019::Jakob2019;
 use prism::recovery::mallett2019::Basis;
 use prism::recovery::{Method, smits1999, upsample};
-use prism::render::frame::render;
+use prism::render::pipeline::render;
 use prism::render::scene::{Mode, Scene, Wavelengths};
 use prism::spectra::{SampledSpectrum, SpectralShape};
 

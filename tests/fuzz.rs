@@ -32,7 +32,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use prism::render::frame::render;
+use prism::render::pipeline::render;
 use prism::render::scene::Scene;
 use prism::spectra::{NamedSpectrum, SampledSpectrum, read_csv, read_csv_str};
 use proptest::prelude::*;

@@ -11,7 +11,7 @@ use std::path::Path;
 use std::process::Command;
 
 use glam::{DMat4, DVec3};
-use prism::render::frame::{Frame, look_at, render};
+use prism::render::pipeline::{Frame, look_at, render};
 use prism::render::lighting::{Face, Light, LightModel, Lighting, Material, clamp_rgb};
 use prism::render::scene::Scene;
 use serde_json::{Value, json};
@@ -548,7 +548,7 @@ fn spectral_exr_round_trip() {
         png.to_str().unwrap(),
     ]);
     render_to(&direct, &[]);
-    let image = prism::spectra::fichet2021::read(&exr).unwrap();
+    let image = prism::io::fichet2021::read(&exr).unwrap();
     assert_eq!(
         (image.width, image.height, image.wavelengths.len()),
         (96, 64, 32)
@@ -773,7 +773,7 @@ fn mirrors_and_glass_match_closed_forms() {
         with("ior", json!("BK7")),
         json!({"mode": "spectral", "wavelengths": 81}),
     );
-    let image = prism::render::frame::render_spectra(&scene(v), &|_| {}).unwrap();
+    let image = prism::render::pipeline::render_spectra(&scene(v), &|_| {}).unwrap();
     let ctx81 = SpectralContext::new(81, Upsampling::Jakob2019).unwrap();
     let mid = &image.values[(4 * 9 + 4) * 81..][..81];
     for (k, v) in mid.iter().enumerate() {

@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use prism::render::frame::render;
+use prism::render::pipeline::render;
 use prism::render::scene::Scene;
 use proptest::prelude::*;
 use serde_json::json;

@@ -4,9 +4,9 @@ use std::path::Path;
 
 use glam::DVec3;
 use prism::render::colour::{srgb, weights_for};
-use prism::render::frame::Frame;
+use prism::render::pipeline::Frame;
 use prism::render::scene::Mode;
-use prism::spectra::fichet2021;
+use prism::io::fichet2021;
 
 use super::{CliError, CliResult, output};
 

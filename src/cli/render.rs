@@ -4,7 +4,7 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
-use prism::render::frame::render;
+use prism::render::pipeline::render;
 use prism::render::scene::{MAX_IMAGE_SIDE, Mode, Scene, Shading};
 
 use super::{CliError, CliResult, output};
@@ -107,15 +107,15 @@ pub fn run(a: RenderArgs) -> CliResult<()> {
             ));
         }
         scene.render.mode = Mode::Spectral;
-        let image = prism::render::frame::render_spectra(&scene, &|_| {})
+        let image = prism::render::pipeline::render_spectra(&scene, &|_| {})
             .map_err(|e| CliError::data(format!("{shown}: {e}")))?;
         return output::write_atomic(&a.output, |tmp| {
-            prism::spectra::fichet2021::write(tmp, &image).map_err(CliError::data)
+            prism::io::fichet2021::write(tmp, &image).map_err(CliError::data)
         });
     }
     if a.explain {
         if scene.render.mode == Mode::Spectral {
-            let plan = prism::render::frame::spectral_plan(&scene);
+            let plan = prism::render::pipeline::spectral_plan(&scene);
             let predicted = plan
                 .predicted_delta_e
                 .map_or("not predicted".to_string(), |e| {

@@ -5,9 +5,9 @@
 
 pub mod colour;
 pub mod dielectric;
-pub mod frame;
 pub mod geometry;
 pub mod kernel;
 pub mod lighting;
+pub mod pipeline;
 pub mod scene;
 pub mod whitted;

@@ -36,7 +36,7 @@
 use glam::DVec3;
 
 use super::dielectric::{fresnel_dielectric, reflect, refract};
-use super::frame::{ALL_OCCLUDERS, Output, World};
+use super::pipeline::{ALL_OCCLUDERS, Output, World};
 use super::lighting::{Channels, Face, shade_channel};
 use super::scene::Samples;
 

@@ -1,7 +1,6 @@
 //! Spectra and their sampling: [`SpectralShape`], [`SampledSpectrum`],
 //! interpolation / extrapolation, and CSV input.
 
-pub mod fichet2021;
 pub mod interpolation;
 pub mod io;
 pub mod sampled;

@@ -400,7 +400,7 @@ pub struct RenderSpec {
     #[serde(default)]
     pub shadows: bool,
     /// Wavelengths of a spectral render: `"auto"` (default; see
-    /// [`crate::render::frame::spectral_plan`]) or a number of equal bins
+    /// [`crate::render::pipeline::spectral_plan`]) or a number of equal bins
     /// over 380–780 nm, sampled at their centres.
     #[serde(default)]
     pub wavelengths: Wavelengths,

@@ -1308,12 +1308,12 @@ impl Frame {
 /// A spectral render kept per wavelength: each pixel's emitted spectrum
 /// (the lighting equation at each of the render's wavelengths, unclamped,
 /// in the emission units of [`super::colour`]), for a spectral OpenEXR
-/// ([`crate::spectra::fichet2021`]).  Phong shading only: the other modes
+/// ([`crate::io::fichet2021`]).  Phong shading only: the other modes
 /// interpolate colours, not spectra.
 pub fn render_spectra(
     scene: &Scene,
     progress: &(dyn Fn(u64) + Sync),
-) -> Result<crate::spectra::fichet2021::SpectralImage, String> {
+) -> Result<crate::io::fichet2021::SpectralImage, String> {
     if scene.render.mode != Mode::Spectral || scene.render.shading != Shading::Phong {
         return Err("a spectral image needs render.mode \"spectral\" and shading \"phong\"".into());
     }
@@ -1392,7 +1392,7 @@ pub fn render_spectra(
             }
             progress(1);
         });
-    Ok(crate::spectra::fichet2021::SpectralImage {
+    Ok(crate::io::fichet2021::SpectralImage {
         width: w,
         height: h,
         wavelengths: (0..n).map(|k| shape.wavelength(k)).collect(),

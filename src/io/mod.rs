@@ -1,0 +1,3 @@
+//! Reading and writing colour data files.
+
+pub mod fichet2021;

@@ -7,11 +7,17 @@
 //! the header attributes `spectralLayoutVersion = "1.0"` and
 //! `emissiveUnits = "W.m^-2.sr^-1"`.  [`write`] writes that; [`read`] reads
 //! it back (also a `.` as decimal point and the `Hz`-free wavelength units
-//! nm, um, mm, m), ignoring other channels.
+//! nm, um, mm, m), ignoring other channels.  [`SpectralImage::to_linear_srgb`]
+//! gives its colours (`prism color --image`).
 
 use std::path::Path;
 
 use exr::prelude::*;
+use glam::DVec3;
+
+use crate::colorimetry::Observer;
+use crate::data;
+use crate::models::rgb::colourspace;
 
 /// A spectral image: `values[(y · width + x) · n + k]` is the radiance at
 /// pixel (x, y) (top row first) and `wavelengths[k]` nm.
@@ -24,11 +30,39 @@ pub struct SpectralImage {
 }
 
 impl SpectralImage {
-    /// Pixel (x, y)'s spectrum.
-    pub fn pixel(&self, x: usize, y: usize) -> &[f32] {
+    /// Pixel (x, y)'s spectrum; None outside the image (or if `values`
+    /// is shorter than the size says).
+    pub fn pixel(&self, x: usize, y: usize) -> Option<&[f32]> {
+        if x >= self.width || y >= self.height {
+            return None;
+        }
         let n = self.wavelengths.len();
         let i = (y * self.width + x) * n;
-        &self.values[i..i + n]
+        self.values.get(i..i + n)
+    }
+
+    /// Every pixel's colour in linear sRGB: its spectrum integrated to XYZ
+    /// with [`weights_for`] its wavelengths (so in the renderer's units:
+    /// radiance relative to D65, Y = 1), then XYZ → linear sRGB.
+    pub fn to_linear_srgb(&self) -> Vec<[f32; 3]> {
+        let w = weights_for(&self.wavelengths);
+        let m = colourspace("srgb")
+            .expect("sRGB is built in")
+            .matrix_xyz_to_rgb();
+        let n = self.wavelengths.len();
+        self.values
+            .chunks_exact(n.max(1))
+            .map(|s| {
+                let mut xyz = [0.0f64; 3];
+                for (v, wk) in s.iter().zip(&w) {
+                    for c in 0..3 {
+                        xyz[c] += *v as f64 * wk[c];
+                    }
+                }
+                let rgb = m * DVec3::from_array(xyz);
+                [rgb.x as f32, rgb.y as f32, rgb.z as f32]
+            })
+            .collect()
     }
 }
 
@@ -134,6 +168,70 @@ pub fn read(path: &Path) -> std::result::Result<SpectralImage, String> {
     })
 }
 
+/// XYZ weights for samples at arbitrary increasing `wavelengths` (nm), in
+/// the renderer's units: w_k = cmf(λ_k) Δλ_k / Σ_j D65(λ_j) ȳ(λ_j) Δλ_j
+/// with Δλ_k half the distance between λ_k's neighbours (the full spacing
+/// at the ends, 1 nm for a single sample), so that on the renderer's own
+/// bins it equals [`crate::render::colour::SpectralContext::weights`].  CMFs and D65 linearly
+/// interpolated, zero outside their tables.
+pub fn weights_for(wavelengths: &[f64]) -> Vec<[f64; 3]> {
+    let n = wavelengths.len();
+    let cmfs = Observer::Cie1931.cmfs();
+    let start = cmfs.shape().start();
+    let d65 = data::illuminant("D65").expect("D65 is built in");
+    let (dl, dv) = (d65.wavelengths(), d65.values());
+    let d65_at = |l: f64| {
+        let i = dl.partition_point(|&x| x <= l);
+        if i == 0 || i >= dl.len() {
+            return if l == dl[dl.len() - 1] {
+                dv[dv.len() - 1]
+            } else {
+                0.0
+            };
+        }
+        let f = (l - dl[i - 1]) / (dl[i] - dl[i - 1]);
+        dv[i - 1] * (1.0 - f) + dv[i] * f
+    };
+    let width = |k: usize| {
+        if n == 1 {
+            1.0
+        } else if k == 0 {
+            wavelengths[1] - wavelengths[0]
+        } else if k == n - 1 {
+            wavelengths[n - 1] - wavelengths[n - 2]
+        } else {
+            (wavelengths[k + 1] - wavelengths[k - 1]) / 2.0
+        }
+    };
+    let in_range = |l: f64| l >= start && l <= start + (cmfs.x_bar().len() - 1) as f64;
+    let raw: Vec<[f64; 3]> = (0..n)
+        .map(|k| {
+            let l = wavelengths[k];
+            if !in_range(l) {
+                return [0.0; 3];
+            }
+            [cmfs.x_bar(), cmfs.y_bar(), cmfs.z_bar()]
+                .map(|c| interpolate_cmf(c, start, l) * width(k))
+        })
+        .collect();
+    let y: f64 = (0..n).map(|k| d65_at(wavelengths[k]) * raw[k][1]).sum();
+    let y = if y > 0.0 { y } else { 1.0 };
+    raw.iter().map(|w| w.map(|v| v / y)).collect()
+}
+
+/// A CMF table starting at `start` nm with 1 nm steps, linearly
+/// interpolated at `l` nm (its last value past the end).
+pub(crate) fn interpolate_cmf(cmf: &[f64], start: f64, l: f64) -> f64 {
+    let x = l - start;
+    let i = x.floor();
+    let f = x - i;
+    let i = i as usize;
+    if i + 1 >= cmf.len() {
+        return *cmf.last().unwrap_or(&0.0);
+    }
+    cmf[i] * (1.0 - f) + cmf[i + 1] * f
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -171,5 +269,23 @@ mod tests {
             ..image
         };
         assert!(write(&path, &bad).is_err());
+    }
+
+    #[test]
+    fn pixels_outside_the_image_are_none() {
+        let image = SpectralImage {
+            width: 2,
+            height: 1,
+            wavelengths: vec![500.0, 600.0],
+            values: vec![1.0, 2.0, 3.0, 4.0],
+        };
+        assert_eq!(image.pixel(1, 0), Some(&[3.0f32, 4.0][..]));
+        assert_eq!(image.pixel(2, 0), None);
+        assert_eq!(image.pixel(0, 1), None);
+        let short = SpectralImage {
+            values: vec![1.0],
+            ..image
+        };
+        assert_eq!(short.pixel(1, 0), None);
     }
 }

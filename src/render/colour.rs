@@ -21,6 +21,7 @@ use super::scene::{ColourSpec, Upsampling};
 use crate::colorimetry::Observer;
 use crate::colorimetry::blackbody::sd_blackbody;
 use crate::data;
+use crate::io::fichet2021::interpolate_cmf;
 use crate::models::rgb::{RgbColourspace, colourspace};
 use crate::recovery::jakob2019::Jakob2019;
 use crate::recovery::{Method, upsample};
@@ -47,17 +48,6 @@ pub struct SpectralContext {
     /// CSV files read so far, by path: a scene takes many columns of one
     /// file (a ColorChecker), which is read once.
     csv: Mutex<HashMap<PathBuf, Arc<Vec<NamedSpectrum>>>>,
-}
-
-fn interpolate_cmf(cmf: &[f64], start: f64, l: f64) -> f64 {
-    let x = l - start;
-    let i = x.floor();
-    let f = x - i;
-    let i = i as usize;
-    if i + 1 >= cmf.len() {
-        return *cmf.last().unwrap_or(&0.0);
-    }
-    cmf[i] * (1.0 - f) + cmf[i + 1] * f
 }
 
 fn to_err(what: &str, e: impl std::fmt::Display) -> String {
@@ -255,55 +245,4 @@ impl RgbContext {
 /// sRGB (IEC 61966-2-1).
 pub fn srgb() -> &'static RgbColourspace {
     colourspace("srgb").expect("sRGB is built in")
-}
-
-/// XYZ weights for samples at arbitrary increasing `wavelengths` (nm), in
-/// the renderer's units: w_k = cmf(λ_k) Δλ_k / Σ_j D65(λ_j) ȳ(λ_j) Δλ_j
-/// with Δλ_k half the distance between λ_k's neighbours (the full spacing
-/// at the ends, 1 nm for a single sample), so that on the renderer's own
-/// bins it equals [`SpectralContext::weights`].  CMFs and D65 linearly
-/// interpolated, zero outside their tables.
-pub fn weights_for(wavelengths: &[f64]) -> Vec<[f64; 3]> {
-    let n = wavelengths.len();
-    let cmfs = Observer::Cie1931.cmfs();
-    let start = cmfs.shape().start();
-    let d65 = data::illuminant("D65").expect("D65 is built in");
-    let (dl, dv) = (d65.wavelengths(), d65.values());
-    let d65_at = |l: f64| {
-        let i = dl.partition_point(|&x| x <= l);
-        if i == 0 || i >= dl.len() {
-            return if l == dl[dl.len() - 1] {
-                dv[dv.len() - 1]
-            } else {
-                0.0
-            };
-        }
-        let f = (l - dl[i - 1]) / (dl[i] - dl[i - 1]);
-        dv[i - 1] * (1.0 - f) + dv[i] * f
-    };
-    let width = |k: usize| {
-        if n == 1 {
-            1.0
-        } else if k == 0 {
-            wavelengths[1] - wavelengths[0]
-        } else if k == n - 1 {
-            wavelengths[n - 1] - wavelengths[n - 2]
-        } else {
-            (wavelengths[k + 1] - wavelengths[k - 1]) / 2.0
-        }
-    };
-    let in_range = |l: f64| l >= start && l <= start + (cmfs.x_bar().len() - 1) as f64;
-    let raw: Vec<[f64; 3]> = (0..n)
-        .map(|k| {
-            let l = wavelengths[k];
-            if !in_range(l) {
-                return [0.0; 3];
-            }
-            [cmfs.x_bar(), cmfs.y_bar(), cmfs.z_bar()]
-                .map(|c| interpolate_cmf(c, start, l) * width(k))
-        })
-        .collect();
-    let y: f64 = (0..n).map(|k| d65_at(wavelengths[k]) * raw[k][1]).sum();
-    let y = if y > 0.0 { y } else { 1.0 };
-    raw.iter().map(|w| w.map(|v| v / y)).collect()
 }

@@ -18,7 +18,7 @@ use rayon::prelude::*;
 
 use super::colour::{RgbContext, Role, SpectralContext, srgb};
 use super::dielectric::LINE_D;
-use super::geometry::{Exact, ExactKind, Fan, Hit, Mesh};
+use super::geometry::{AnalyticShape, Fan, Hit, Mesh, UnitShape};
 use super::lighting::{
     Channels, Face, Light, LightFactors, LightModel, LightSpace, Lighting, MAX_LIGHTS, Material,
 };
@@ -243,7 +243,7 @@ impl Output for SpectrumOut {
 pub(super) struct World<C> {
     pub meshes: Vec<Mesh>,
     /// Exact spheres, quads and boxes (phong shading).
-    pub exact: Vec<Exact>,
+    pub exact: Vec<AnalyticShape>,
     pub lightings: Vec<Lighting<C>>,
     pub optics: Vec<Optics<C>>,
     /// What rays that hit nothing see.
@@ -863,7 +863,7 @@ fn geometry(
     scene: &Scene,
     view: &DMat4,
     exact_shapes: bool,
-) -> Result<(Vec<Mesh>, Vec<Exact>), String> {
+) -> Result<(Vec<Mesh>, Vec<AnalyticShape>), String> {
     let names: Vec<&String> = scene.materials.keys().collect();
     let mut meshes = Vec::new();
     let mut exact = Vec::new();
@@ -876,15 +876,17 @@ fn geometry(
         // Phong shading intersects spheres, quads and boxes exactly: the
         // same surfaces as their meshes (tested), without a BVH walk.
         let kind = match o.shape {
-            Shape::Sphere => Some(ExactKind::Sphere),
-            Shape::Quad => Some(ExactKind::Quad),
-            Shape::Box => Some(ExactKind::Cube),
+            Shape::Sphere => Some(UnitShape::Sphere),
+            Shape::Quad => Some(UnitShape::Quad),
+            Shape::Box => Some(UnitShape::Cube),
             Shape::Mesh => None,
         };
         match o.shape {
-            _ if exact_shapes && kind.is_some() => {
-                exact.push(Exact::new(kind.expect("just matched"), material, &to_eye))
-            }
+            _ if exact_shapes && kind.is_some() => exact.push(AnalyticShape::new(
+                kind.expect("just matched"),
+                material,
+                &to_eye,
+            )),
             Shape::Sphere => meshes.push(Mesh::sphere(
                 o.slices.unwrap_or(32),
                 o.stacks.unwrap_or(16),
@@ -1497,7 +1499,7 @@ mod tests {
         let mut u = |a: f64, b: f64| a + (b - a) * rng.uniform();
         let (mut blocked, mut dropped) = (0, 0);
         for case in 0..300 {
-            let exact: Vec<Exact> = (0..12)
+            let exact: Vec<AnalyticShape> = (0..12)
                 .map(|k| {
                     let to_eye =
                         DMat4::from_translation(DVec3::new(
@@ -1508,8 +1510,8 @@ mod tests {
                             DVec3::new(u(-1.0, 1.0), 1.0, 0.3).normalize(),
                             u(0.0, 3.0),
                         ) * DMat4::from_scale(DVec3::new(u(0.2, 1.0), u(0.2, 1.0), u(0.2, 1.0)));
-                    let kind = [ExactKind::Sphere, ExactKind::Quad, ExactKind::Cube][k % 3];
-                    Exact::new(kind, 0, &to_eye)
+                    let kind = [UnitShape::Sphere, UnitShape::Quad, UnitShape::Cube][k % 3];
+                    AnalyticShape::new(kind, 0, &to_eye)
                 })
                 .collect();
             let lights: Vec<Light<[f64; 3]>> = (0..3)

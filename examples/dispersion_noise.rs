@@ -11,7 +11,8 @@ use std::time::Instant;
 
 use prism::difference::{ParametricFactors, delta_e_cie2000};
 use prism::models::cie_lab::xyz_to_lab;
-use prism::render::pipeline::{Frame, render};
+use prism::render::film::Frame;
+use prism::render::pipeline::render;
 use prism::render::scene::Scene;
 use serde_json::{Value, json};
 

@@ -11,8 +11,10 @@ use std::path::Path;
 use std::process::Command;
 
 use glam::{DMat4, DVec3};
-use prism::render::pipeline::{Frame, look_at, render};
+use prism::render::camera::look_at;
+use prism::render::film::Frame;
 use prism::render::lighting::{Face, Light, LightModel, Lighting, Material, clamp_rgb};
+use prism::render::pipeline::render;
 use prism::render::scene::Scene;
 use serde_json::{Value, json};
 

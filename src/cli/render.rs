@@ -115,7 +115,7 @@ pub fn run(a: RenderArgs) -> CliResult<()> {
     }
     if a.explain {
         if scene.render.mode == Mode::Spectral {
-            let plan = prism::render::pipeline::spectral_plan(&scene);
+            let plan = prism::render::plan::spectral_plan(&scene);
             let predicted = plan
                 .predicted_delta_e
                 .map_or("not predicted".to_string(), |e| {

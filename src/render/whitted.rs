@@ -37,8 +37,8 @@ use glam::DVec3;
 
 use super::dielectric::{fresnel_dielectric, reflect, refract};
 use super::lighting::{Channels, Face, shade_channel};
-use super::pipeline::{ALL_OCCLUDERS, Output, World};
 use super::scene::Samples;
+use super::world::{ALL_OCCLUDERS, Output, World};
 
 /// A material's mirror and dielectric, on the channels `C`.
 #[derive(Debug, Clone)]

@@ -70,7 +70,7 @@ fn kernel(c: &mut Criterion) {
         g.bench_function("scalar_reference", |b| {
             b.iter(|| {
                 for t in &tiles {
-                    black_box(shade_tile_scalar(&lights, black_box(t)));
+                    let _ = black_box(shade_tile_scalar(&lights, black_box(t)));
                 }
             })
         });
@@ -84,7 +84,8 @@ fn kernel(c: &mut Criterion) {
                 g.bench_function(id, |b| {
                     b.iter(|| {
                         for t in &tiles {
-                            black_box(shade_tile_with(&lights, black_box(t), level, layout));
+                            let _ =
+                                black_box(shade_tile_with(&lights, black_box(t), level, layout));
                         }
                     })
                 });

@@ -54,10 +54,10 @@ fn every_level_and_layout_matches_the_scalar_reference() {
     for n in [1, 7, 8, 16, 31, 32, 64, 81, 96] {
         for count in [1, 3, 8] {
             let (lights, tile) = setup(&mut rng, n, count);
-            let want = shade_tile_scalar(&lights, &tile);
+            let want = shade_tile_scalar(&lights, &tile).unwrap();
             for &level in &levels {
                 for layout in [Layout::PixelsInLanes, Layout::WavelengthsInLanes] {
-                    let got = shade_tile_with(&lights, &tile, level, layout);
+                    let got = shade_tile_with(&lights, &tile, level, layout).unwrap();
                     for p in 0..LANES {
                         for c in 0..3 {
                             let d = (got[p][c] - want[p][c]).abs() / want[p][c].abs().max(1e-6);

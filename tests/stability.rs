@@ -1280,8 +1280,8 @@ fn render_kernel_f32_vs_f64_accumulation_at_1nm() {
         .collect();
     let weights32: Vec<[f32; 3]> = weights64.iter().map(|w| w.map(|v| v as f32)).collect();
     let lights = SpectralLights::new(normalised_wavelengths(&nm32), &lights32, weights32).unwrap();
-    let got = shade_tile(&lights, &tile);
-    let scalar = shade_tile_scalar(&lights, &tile);
+    let got = shade_tile(&lights, &tile).unwrap();
+    let scalar = shade_tile_scalar(&lights, &tile).unwrap();
     let sigmoid = |x: f64| 0.5 + x / (2.0 * (1.0 + x * x).sqrt());
     let (mut worst, mut worst_scalar) = (0.0f64, 0.0f64);
     for p in 0..LANES {

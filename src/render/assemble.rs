@@ -316,7 +316,12 @@ pub(super) fn geometry(
         let material = names
             .iter()
             .position(|n| **n == o.material)
-            .expect("validated");
+            .ok_or_else(|| {
+                format!(
+                    "objects[{i}].material: '{}' is not in materials",
+                    o.material
+                )
+            })?;
         let to_eye = *view * object_matrix(o);
         // Phong shading intersects spheres, quads and boxes exactly: the
         // same surfaces as their meshes (tested), without a BVH walk.
@@ -326,22 +331,23 @@ pub(super) fn geometry(
             Shape::Box => Some(UnitShape::Cube),
             Shape::Mesh => None,
         };
-        match o.shape {
-            _ if exact_shapes && kind.is_some() => exact.push(AnalyticShape::new(
-                kind.expect("just matched"),
-                material,
-                &to_eye,
-            )),
-            Shape::Sphere => meshes.push(Mesh::sphere(
+        match (o.shape, kind) {
+            (_, Some(kind)) if exact_shapes => {
+                exact.push(AnalyticShape::new(kind, material, &to_eye))
+            }
+            (Shape::Sphere, _) => meshes.push(Mesh::sphere(
                 o.slices.unwrap_or(32),
                 o.stacks.unwrap_or(16),
                 material,
                 &to_eye,
             )),
-            Shape::Quad => meshes.push(Mesh::quad(material, &to_eye)),
-            Shape::Box => meshes.push(Mesh::cube(material, &to_eye)),
-            Shape::Mesh => {
-                let file = o.file.as_deref().expect("validated");
+            (Shape::Quad, _) => meshes.push(Mesh::quad(material, &to_eye)),
+            (Shape::Box, _) => meshes.push(Mesh::cube(material, &to_eye)),
+            (Shape::Mesh, _) => {
+                let file = o
+                    .file
+                    .as_deref()
+                    .ok_or_else(|| format!("objects[{i}].file: a mesh needs an OBJ `file`"))?;
                 meshes.push(
                     load_obj(&scene.base_dir.join(file), material, &to_eye)
                         .map_err(|e| format!("objects[{i}].file: {e}"))?,

@@ -41,7 +41,8 @@ pub(super) enum Projection {
 }
 
 impl Camera {
-    pub(super) fn new(scene: &Scene) -> Camera {
+    /// The camera of a scene; an error if it gives no projection.
+    pub(super) fn new(scene: &Scene) -> Result<Camera, String> {
         let c = &scene.camera;
         let view = look_at(
             DVec3::from_array(c.eye),
@@ -60,14 +61,19 @@ impl Camera {
                 }
             }
             (None, Some(o)) => Projection::Ortho(*o),
-            (None, None) => unreachable!("validated: one projection"),
+            (None, None) => {
+                return Err(
+                    "camera: give one of `perspective` {fovy, near, far} and `ortho` [l, r, b, t, n, f]"
+                        .into(),
+                );
+            }
         };
-        Camera {
+        Ok(Camera {
             view,
             projection,
             width: w,
             height: h,
-        }
+        })
     }
 
     /// Eye-space ray through pixel (i, j)'s centre, and its t range (the

@@ -97,8 +97,30 @@ fn sigmoid(x: f32) -> f32 {
     if x < 0.0 { h } else { 1.0 - h }
 }
 
-/// The reference: pixel by pixel, wavelength by wavelength, in f64.
-pub fn shade_tile_scalar(lights: &SpectralLights, tile: &Tile) -> [[f32; 3]; LANES] {
+/// A tile needs one factor row per light.
+fn check_tile(lights: &SpectralLights, tile: &Tile) -> Result<(), String> {
+    if tile.factors.len() < lights.count {
+        return Err(format!(
+            "the tile has {} factor rows for {} lights; expected one row per light",
+            tile.factors.len(),
+            lights.count
+        ));
+    }
+    Ok(())
+}
+
+/// The reference: pixel by pixel, wavelength by wavelength, in f64.  An
+/// error if `tile.factors` has fewer rows than lights.
+pub fn shade_tile_scalar(
+    lights: &SpectralLights,
+    tile: &Tile,
+) -> Result<[[f32; 3]; LANES], String> {
+    check_tile(lights, tile)?;
+    Ok(scalar_body(lights, tile))
+}
+
+/// [`shade_tile_scalar`] on a checked tile.
+fn scalar_body(lights: &SpectralLights, tile: &Tile) -> [[f32; 3]; LANES] {
     let mut out = [[0.0f32; 3]; LANES];
     for (p, o) in out.iter_mut().enumerate() {
         let mut xyz = [0.0f64; 3];
@@ -244,20 +266,18 @@ pub enum Layout {
 
 /// XYZ of the tile's eight pixels at `level` (capped at
 /// [`crate::simd::level`]: asking for more than the CPU has runs what it
-/// has) in `layout`.  Panics if `tile.factors` has fewer rows than lights.
+/// has) in `layout`.  An error if `tile.factors` has fewer rows than
+/// lights (the vector kernels read one row per light).
 pub fn shade_tile_with(
     lights: &SpectralLights,
     tile: &Tile,
     level: Level,
     layout: Layout,
-) -> [[f32; 3]; LANES] {
-    assert!(
-        tile.factors.len() >= lights.count,
-        "one factor row per light"
-    );
+) -> Result<[[f32; 3]; LANES], String> {
+    check_tile(lights, tile)?;
     let level = level.min(crate::simd::level());
-    match (level, layout) {
-        (Level::Scalar, _) => shade_tile_scalar(lights, tile),
+    Ok(match (level, layout) {
+        (Level::Scalar, _) => scalar_body(lights, tile),
         #[cfg(target_arch = "x86_64")]
         // SAFETY: `level` ≤ the detected level, so the CPU has the features.
         (Level::Avx512, Layout::PixelsInLanes) => unsafe { tile_avx512(lights, tile) },
@@ -272,10 +292,47 @@ pub fn shade_tile_with(
         (Level::Avx2, Layout::WavelengthsInLanes) => unsafe { wl_avx2(lights, tile) },
         (_, Layout::PixelsInLanes) => tile_sse2(lights, tile),
         (_, Layout::WavelengthsInLanes) => wl_sse2(lights, tile),
-    }
+    })
 }
 
-/// XYZ of the tile's eight pixels: pixels in lanes at the run-time level.
-pub fn shade_tile(lights: &SpectralLights, tile: &Tile) -> [[f32; 3]; LANES] {
+/// XYZ of the tile's eight pixels: pixels in lanes at the run-time level
+/// (errors as [`shade_tile_with`]).
+pub fn shade_tile(lights: &SpectralLights, tile: &Tile) -> Result<[[f32; 3]; LANES], String> {
     shade_tile_with(lights, tile, crate::simd::level(), Layout::PixelsInLanes)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A tile with fewer factor rows than lights is an error at every
+    /// level and layout, not a panic (nor a read past the rows).
+    #[test]
+    fn missing_factor_rows_are_an_error() {
+        let lights = SpectralLights::new(
+            vec![0.5; 4],
+            &[vec![1.0; 4], vec![1.0; 4]],
+            vec![[1.0; 3]; 4],
+        )
+        .expect("matching lengths");
+        let tile = Tile {
+            a: [0.0; LANES],
+            b: [0.0; LANES],
+            c: [0.0; LANES],
+            factors: vec![[1.0; LANES]],
+        };
+        let e = shade_tile_scalar(&lights, &tile).unwrap_err();
+        assert!(e.contains("1 factor rows for 2 lights"), "{e}");
+        assert!(shade_tile(&lights, &tile).is_err());
+        for level in [Level::Scalar, Level::Sse2, Level::Avx2, Level::Avx512] {
+            for layout in [Layout::PixelsInLanes, Layout::WavelengthsInLanes] {
+                assert!(shade_tile_with(&lights, &tile, level, layout).is_err());
+            }
+        }
+        let full = Tile {
+            factors: vec![[1.0; LANES]; 2],
+            ..tile
+        };
+        assert!(shade_tile(&lights, &full).is_ok());
+    }
 }

@@ -492,7 +492,7 @@ pub fn shade_channels<C: Channels>(
 /// Channel `i` of the equation alone (a ray that carries few wavelengths,
 /// e.g. one a dispersive glass has split off, needs only those).
 #[inline]
-pub fn shade_channel<C: Channels>(
+pub(crate) fn shade_channel<C: Channels>(
     material: &Material<C>,
     scene_ambient: &C,
     lights: &[Light<C>],

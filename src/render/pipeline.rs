@@ -46,9 +46,12 @@ fn vertex_colours<C: Channels, O: Output<C = C>>(
     })
 }
 
-/// Render `scene`; `progress(rows_done)` is called as rows finish.
+/// Render `scene`; `progress(rows_done)` is called as rows finish.  The
+/// scene is [validated](Scene::validate) first: a scene changed after
+/// parsing is checked again, and a bad one is an error.
 pub fn render(scene: &Scene, progress: &(dyn Fn(u64) + Sync)) -> Result<Rendered, String> {
-    let camera = Camera::new(scene);
+    scene.validate().map_err(|e| e.to_string())?;
+    let camera = Camera::new(scene)?;
     let mut warnings = Vec::new();
     let base = scene.base_dir.clone();
     match scene.render.mode {
@@ -282,7 +285,8 @@ fn render_with<C: Channels + Send + Sync, O: Output<C = C>>(
 /// (the lighting equation at each of the render's wavelengths, unclamped,
 /// in the emission units of [`super::colour`]), for a spectral OpenEXR
 /// ([`crate::io::fichet2021`]).  Phong shading only: the other modes
-/// interpolate colours, not spectra.
+/// interpolate colours, not spectra.  The scene is validated first, as by
+/// [`render`].
 pub fn render_spectra(
     scene: &Scene,
     progress: &(dyn Fn(u64) + Sync),
@@ -290,8 +294,8 @@ pub fn render_spectra(
     if scene.render.mode != Mode::Spectral || scene.render.shading != Shading::Phong {
         return Err("a spectral image needs render.mode \"spectral\" and shading \"phong\"".into());
     }
-
-    let camera = Camera::new(scene);
+    scene.validate().map_err(|e| e.to_string())?;
+    let camera = Camera::new(scene)?;
     let base = scene.base_dir.clone();
     // A spectral image stores every bin: "auto" means 5 nm here (81
     // channels), not the 1 nm a hoisted render folds away.
@@ -371,4 +375,63 @@ pub fn render_spectra(
         wavelengths: (0..n).map(|k| shape.wavelength(k)).collect(),
         values,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render::scene::{MaterialSpec, Shape};
+
+    fn scene(mode: &str) -> Scene {
+        let json = format!(
+            r#"{{
+  "image": {{"width": 8, "height": 6}},
+  "camera": {{"eye": [0, 0, 5], "center": [0, 0, 0],
+             "perspective": {{"fovy": 40, "near": 0.1, "far": 100}}}},
+  "lights": [{{"position": [3, 4, 5, 1]}}],
+  "materials": {{"m": {{"diffuse": [0.8, 0.2, 0.1]}}}},
+  "objects": [{{"shape": "sphere", "material": "m"}}, {{"shape": "box", "material": "m"}}],
+  "render": {{"mode": "{mode}", "shading": "phong"}}
+}}"#
+        );
+        Scene::from_json(&json, std::path::Path::new(".")).expect("a valid scene")
+    }
+
+    /// A scene changed after parsing into one that does not validate is an
+    /// error from `render` and `render_spectra` (with the scene's path of
+    /// what is wrong), not a panic.
+    #[test]
+    fn unvalidated_scenes_are_errors() {
+        let breaks: [(&str, fn(&mut Scene)); 5] = [
+            ("camera", |s| s.camera.perspective = None),
+            ("objects[1].material", |s| {
+                s.objects[1].material = "none".into()
+            }),
+            ("objects[0].file", |s| s.objects[0].shape = Shape::Mesh),
+            ("image.width", |s| s.image.width = 0),
+            ("lights", |s| s.lights = vec![Default::default(); 9]),
+        ];
+        for (mode, spectra) in [("rgb", false), ("spectral", false), ("spectral", true)] {
+            assert!(render(&scene(mode), &|_| {}).is_ok());
+            for (path, bad) in &breaks {
+                let mut s = scene(mode);
+                bad(&mut s);
+                let e = if spectra {
+                    render_spectra(&s, &|_| {}).map(|_| ()).unwrap_err()
+                } else {
+                    render(&s, &|_| {}).map(|_| ()).unwrap_err()
+                };
+                assert!(e.starts_with(path), "{mode}: {e}");
+            }
+        }
+        let mut s = scene("spectral");
+        s.materials.insert(
+            "m".into(),
+            MaterialSpec {
+                shininess: Some(f64::NAN),
+                ..Default::default()
+            },
+        );
+        assert!(render_spectra(&s, &|_| {}).is_err());
+    }
 }

@@ -16,6 +16,8 @@ use super::scene::{
 };
 use super::whitted::{Dielectric, Optics, Spectrum};
 
+/// An object's unit shape → scene transform: its `transform`, with a
+/// sphere's centre and radius folded in.
 fn object_matrix(o: &ObjectSpec) -> DMat4 {
     let mut m = o.transform.matrix();
     if o.shape == Shape::Sphere {
@@ -27,6 +29,8 @@ fn object_matrix(o: &ObjectSpec) -> DMat4 {
     m
 }
 
+/// An OBJ file's faces (triangulated, all its models in one) as a mesh
+/// under `to_eye`, with smooth normals where the file gives none.
 fn load_obj(path: &Path, material: usize, to_eye: &DMat4) -> Result<Mesh, String> {
     let (models, _) = tobj::load_obj(
         path,
@@ -89,7 +93,6 @@ fn load_obj(path: &Path, material: usize, to_eye: &DMat4) -> Result<Mesh, String
     Ok(Mesh::new(&positions, &normals, triangles, material, to_eye))
 }
 
-/// Resolve every scene colour on channels `C` with `resolve`.
 /// Largest |value| of a resolved colour or spectrum: keeps every product
 /// of the lighting equation (≤ 8 lights, attenuation ≤ 1e12) far from f64
 /// overflow, so no finite scene renders NaN or ∞.
@@ -114,7 +117,7 @@ pub(super) type Resolver<'a, C> = dyn FnMut(&ColourSpec, Role, &str) -> Result<C
 pub(super) type Resolved<C> = (Vec<Lighting<C>>, Vec<Optics<C>>, Vec<String>);
 
 /// Resolve every scene colour on channels `C` with `resolve`; also the
-/// energy-conservation notes (see [`Rendered::energy`]), channel k named by
+/// energy-conservation notes (see [`super::film::Rendered::energy`]), channel k named by
 /// `channel(k)`.
 pub(super) fn lightings<C: Channels>(
     scene: &Scene,

@@ -150,7 +150,7 @@ pub fn render(scene: &Scene, progress: &(dyn Fn(u64) + Sync)) -> Result<Rendered
 }
 
 /// Pixels of a row that share one list of the exact shapes they may hit
-/// ([`Fan`]): short enough that a small shape is tested only near where
+/// ([`Fan`](super::geometry::Fan)): short enough that a small shape is tested only near where
 /// it is seen, long enough that the list costs little per pixel.
 const SPAN: usize = 16;
 

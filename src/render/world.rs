@@ -57,7 +57,7 @@ impl<C: Channels> World<C> {
     }
 
     /// [`hit`](Self::hit) with only the exact shapes `exact` (indices)
-    /// tested: those a [`Fan`] of rays around this one may meet.
+    /// tested: those a [`Fan`](super::geometry::Fan) of rays around this one may meet.
     pub fn hit_among(
         &self,
         o: DVec3,

@@ -14,7 +14,7 @@ use super::scene::{
     ColourSpec, MAX_TRIANGLES, MaterialSpec, ObjectSpec, Scene, Shape, Space,
     default_material_colour,
 };
-use super::whitted::{Dielectric, Optics, Spectrum};
+use super::world::{Dielectric, Optics, Spectrum};
 
 /// An object's unit shape → scene transform: its `transform`, with a
 /// sphere's centre and radius folded in.

@@ -22,4 +22,4 @@ pub mod plan;
 pub mod scene;
 pub mod whitted;
 mod wireframe;
-mod world;
+pub mod world;

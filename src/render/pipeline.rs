@@ -25,9 +25,9 @@ use super::geometry::{Hit, Mesh};
 use super::lighting::{Channels, Face, Lighting};
 use super::plan::spectral_plan;
 use super::scene::{ColourSpec, Mode, Scene, Shading, Wavelengths};
-use super::whitted::{Optics, Tracer};
+use super::whitted::Tracer;
 use super::wireframe::draw_wireframe;
-use super::world::{ALL_OCCLUDERS, Output, World};
+use super::world::{ALL_OCCLUDERS, Optics, Output, World};
 use crate::io::fichet2021::SpectralImage;
 
 /// Per-vertex colours of a mesh (front and back), for gouraud, flat and

@@ -38,42 +38,7 @@ use glam::DVec3;
 use super::dielectric::{fresnel_dielectric, reflect, refract};
 use super::lighting::{Channels, Face, shade_channel};
 use super::scene::Samples;
-use super::world::{ALL_OCCLUDERS, Output, World};
-
-/// A material's mirror and dielectric, on the channels `C`.
-#[derive(Debug, Clone)]
-pub struct Optics<C> {
-    /// Mirror reflectance per channel.
-    pub mirror: Option<Spectrum<C>>,
-    pub dielectric: Option<Dielectric<C>>,
-}
-
-/// A dielectric on the render's channels.
-#[derive(Debug, Clone)]
-pub struct Dielectric<C> {
-    /// Index of refraction per channel.
-    pub ior: Vec<f64>,
-    pub disperses: bool,
-    pub transmission: Spectrum<C>,
-}
-
-/// Channel values and, if they are all equal, that value (which keeps a
-/// beam uniform and its local lighting hoisted).
-#[derive(Debug, Clone)]
-pub struct Spectrum<C> {
-    pub values: C,
-    pub uniform: Option<f64>,
-}
-
-impl<C: Channels> Spectrum<C> {
-    pub fn new(values: C) -> Self {
-        let v0 = values.get(0);
-        let uniform = (0..values.channels())
-            .all(|k| values.get(k) == v0)
-            .then_some(v0);
-        Spectrum { values, uniform }
-    }
-}
+use super::world::{ALL_OCCLUDERS, Output, Spectrum, World};
 
 /// The channels a ray carries, with their throughputs.
 #[derive(Debug, Clone)]

@@ -1,5 +1,5 @@
 //! The world a ray meets: eye-space geometry with per-material lighting
-//! and optics ([`World`]), what lighting a hit needs ([`Shaded`], shadow
+//! and optics ([`World`]; a material's mirror and glass are [`Optics`]), what lighting a hit needs ([`Shaded`], shadow
 //! rays culled by [`Occluders`]), and how a pixel is formed from lit
 //! channels ([`Output`], the film's interface).
 
@@ -7,7 +7,6 @@ use glam::DVec3;
 
 use super::geometry::{AnalyticShape, Hit, Mesh};
 use super::lighting::{Channels, Face, LightFactors, Lighting, MAX_LIGHTS, Material};
-use super::whitted::Optics;
 
 /// How a pixel's colour is formed from lit channels.
 pub(super) trait Output: Sync {
@@ -36,6 +35,41 @@ pub(super) trait Output: Sync {
     }
     /// The pixel from what was deposited.
     fn finish(&self, acc: [f64; 3]) -> [f64; 3];
+}
+
+/// A material's mirror and dielectric, on the channels `C`.
+#[derive(Debug, Clone)]
+pub struct Optics<C> {
+    /// Mirror reflectance per channel.
+    pub mirror: Option<Spectrum<C>>,
+    pub dielectric: Option<Dielectric<C>>,
+}
+
+/// A dielectric on the render's channels.
+#[derive(Debug, Clone)]
+pub struct Dielectric<C> {
+    /// Index of refraction per channel.
+    pub ior: Vec<f64>,
+    pub disperses: bool,
+    pub transmission: Spectrum<C>,
+}
+
+/// Channel values and, if they are all equal, that value (which keeps a
+/// beam uniform and its local lighting hoisted).
+#[derive(Debug, Clone)]
+pub struct Spectrum<C> {
+    pub values: C,
+    pub uniform: Option<f64>,
+}
+
+impl<C: Channels> Spectrum<C> {
+    pub fn new(values: C) -> Self {
+        let v0 = values.get(0);
+        let uniform = (0..values.channels())
+            .all(|k| values.get(k) == v0)
+            .then_some(v0);
+        Spectrum { values, uniform }
+    }
 }
 
 /// Eye-space geometry and per-material lighting and optics on channels

@@ -402,7 +402,8 @@ mod tests {
     /// what is wrong), not a panic.
     #[test]
     fn unvalidated_scenes_are_errors() {
-        let breaks: [(&str, fn(&mut Scene)); 5] = [
+        type Break = (&'static str, fn(&mut Scene));
+        let breaks: [Break; 5] = [
             ("camera", |s| s.camera.perspective = None),
             ("objects[1].material", |s| {
                 s.objects[1].material = "none".into()

@@ -5,7 +5,7 @@
 //! `S0.<wavelength>nm` with the decimal comma of the paper
 //! (`S0.550,000000nm`: Stokes component 0, i.e. unpolarised radiance), and
 //! the header attributes `spectralLayoutVersion = "1.0"` and
-//! `emissiveUnits = "W.m^-2.sr^-1"`.  [`write`] writes that; [`read`] reads
+//! `emissiveUnits = "W.m^-2.sr^-1"`.  [`write`](fn@write) writes that; [`read`](fn@read) reads
 //! it back (also a `.` as decimal point and the `Hz`-free wavelength units
 //! nm, um, mm, m), ignoring other channels.  [`SpectralImage::to_linear_srgb`]
 //! gives its colours (`prism color --image`).

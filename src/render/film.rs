@@ -1,4 +1,4 @@
-//! The film: pixel sinks that turn lit channels into a pixel ([`Output`]s:
+//! The film: pixel sinks that turn lit channels into a pixel (`Output`s:
 //! clamped RGB, XYZ by wavelength or hoisted, a spectrum per pixel) and
 //! the image they fill ([`Frame`], written by [`crate::io::image`]).
 

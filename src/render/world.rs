@@ -1,7 +1,8 @@
 //! The world a ray meets: eye-space geometry with per-material lighting
-//! and optics ([`World`]; a material's mirror and glass are [`Optics`]), what lighting a hit needs ([`Shaded`], shadow
-//! rays culled by [`Occluders`]), and how a pixel is formed from lit
-//! channels ([`Output`], the film's interface).
+//! and optics (`World`; a material's mirror and glass are [`Optics`]),
+//! what lighting a hit needs (`Shaded`, shadow rays culled by
+//! `Occluders`), and how a pixel is formed from lit channels (`Output`,
+//! the film's interface).
 
 use glam::DVec3;
 

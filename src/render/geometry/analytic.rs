@@ -9,7 +9,7 @@ use super::{Hit, normal_matrix};
 /// An exact shape (phong shading: no tessellation needed): the unit
 /// sphere, the quad [−1, 1]² in z = 0 or the cube [−1, 1]³ under `to_eye`,
 /// intersected in its own space — or, where the shape stays simple in eye
-/// space ([`EyeForm`]), there, with no transform per ray.
+/// space (`EyeForm`), there, with no transform per ray.
 #[derive(Debug, Clone)]
 pub struct AnalyticShape {
     kind: UnitShape,
@@ -27,7 +27,7 @@ pub struct AnalyticShape {
 }
 
 /// Where a ray crosses an [`AnalyticShape`]: t, the normal (unnormalised)
-/// and the point — in object space, or in eye space for an [`EyeForm`]
+/// and the point — in object space, or in eye space for an `EyeForm`
 /// (the shape knows which).
 pub type Crossing = (f64, DVec3, DVec3);
 

@@ -27,6 +27,7 @@ pub mod colorimetry;
 pub mod data;
 pub mod difference;
 pub mod error;
+pub mod io;
 pub mod math;
 pub mod models;
 pub mod recovery;

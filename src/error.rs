@@ -147,6 +147,38 @@ pub enum Error {
         known: String,
     },
 
+    #[error("'{text}' is not a hex colour; expected #rrggbb or #rgb")]
+    NotHex { text: String },
+
+    #[error("'{text}': a #rrggbb value is RGB, not {space}; expected {expected} comma-separated numbers")]
+    HexNeedsRgb {
+        text: String,
+        space: String,
+        expected: usize,
+    },
+
+    #[error(
+        "'{text}' has {got} component(s); expected {expected} comma-separated numbers ({components})"
+    )]
+    ComponentCount {
+        text: String,
+        got: usize,
+        expected: usize,
+        components: String,
+    },
+
+    #[error(
+        "'{text}': component {index} ('{component}') is not a finite number; \
+         expected {expected} comma-separated numbers ({components})"
+    )]
+    ComponentNotANumber {
+        text: String,
+        index: usize,
+        component: String,
+        expected: usize,
+        components: String,
+    },
+
     #[error("CSV line {line}: {message}")]
     Csv { line: u64, message: String },
 }

@@ -7,6 +7,7 @@ use prism::colorimetry::{
 };
 use prism::models::rgb::cmyk::{rgb_to_cmy, rgb_to_cmyk};
 use prism::models::rgb::cylindrical::{rgb_to_hsl, rgb_to_hsv};
+use prism::models::rgb::hex::rgb_to_hex;
 use prism::models::rgb::{RgbColourspace, clip, in_gamut};
 use prism::models::{cie_lab, cie_luv, cie_xyy};
 use prism::spectra::SampledSpectrum;
@@ -381,7 +382,7 @@ pub(super) fn json_object(c: &Colour, fields: &[Field], cs: &RgbColourspace) -> 
                 p.push(("colourspace".into(), string(cs.name())));
                 p.push(("in_gamut".into(), c.in_gamut.to_string()));
             }
-            Field::Hex => p.push(("hex".into(), string(&output::hex(c.rgb)))),
+            Field::Hex => p.push(("hex".into(), string(&rgb_to_hex(c.rgb)))),
             Field::Hsv => p.push(("HSV".into(), nums(&c.hsv))),
             Field::Hsl => p.push(("HSL".into(), nums(&c.hsl))),
             Field::Cmy => p.push(("CMY".into(), nums(&c.cmy))),
@@ -483,7 +484,7 @@ pub(super) fn csv_record_into(
             }
             Field::Hex => {
                 out.push(',');
-                out.push_str(&output::hex(c.rgb));
+                out.push_str(&rgb_to_hex(c.rgb));
             }
             Field::Hsv => nums(out, &c.hsv),
             Field::Hsl => nums(out, &c.hsl),
@@ -536,7 +537,7 @@ pub(super) fn table_entry(
                     if c.in_gamut { "" } else { " (out of gamut)" }
                 ));
             }
-            Field::Hex => out.push_str(&format!("  {:<9}{}\n", "hex", output::hex(c.rgb))),
+            Field::Hex => out.push_str(&format!("  {:<9}{}\n", "hex", rgb_to_hex(c.rgb))),
             Field::Hsv => row(out, "HSV", &c.hsv, 4),
             Field::Hsl => row(out, "HSL", &c.hsl, 4),
             Field::Cmy => row(out, "CMY", &c.cmy, 4),

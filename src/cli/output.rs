@@ -302,12 +302,6 @@ pub fn csv_line(cells: &[String]) -> String {
     out
 }
 
-/// `#rrggbb` of an encoded RGB, clipped to [0, 1] first.
-pub fn hex(encoded: [f64; 3]) -> String {
-    let [r, g, b] = prism::models::rgb::clip(encoded).map(|c| (c * 255.0).round() as u8);
-    format!("#{r:02x}{g:02x}{b:02x}")
-}
-
 /// A 24-bit ANSI background swatch of `hex`-clipped RGB.
 pub fn swatch(encoded: [f64; 3]) -> String {
     let [r, g, b] = prism::models::rgb::clip(encoded).map(|c| (c * 255.0).round() as u8);

@@ -104,8 +104,8 @@ fn parse_rgb(arg: &str) -> CliResult<(String, [f64; 3])> {
         if hex.len() != 6 || !hex.bytes().all(|b| b.is_ascii_hexdigit()) {
             return Err(bad());
         }
-        let c = |i: usize| f64::from(u8::from_str_radix(&hex[i..i + 2], 16).unwrap_or(0)) / 255.0;
-        return Ok((format!("#{}", hex.to_ascii_lowercase()), [c(0), c(2), c(4)]));
+        let rgb = prism::models::rgb::hex::hex_to_rgb(hex).map_err(|_| bad())?;
+        return Ok((format!("#{}", hex.to_ascii_lowercase()), rgb));
     }
     let parts: Vec<&str> = text.split(',').map(str::trim).collect();
     if parts.len() != 3 {

@@ -17,6 +17,7 @@ pub mod cie_luv;
 pub mod cie_ucs;
 pub mod cie_xyy;
 pub mod common;
+pub mod convert;
 pub mod rgb;
 
 /// `a / b`, or 0 where `b` is 0 (colour-science's `sdiv`, "Ignore Zero Conversion").

@@ -150,7 +150,9 @@ pub enum Error {
     #[error("'{text}' is not a hex colour; expected #rrggbb or #rgb")]
     NotHex { text: String },
 
-    #[error("'{text}': a #rrggbb value is RGB, not {space}; expected {expected} comma-separated numbers")]
+    #[error(
+        "'{text}': a #rrggbb value is RGB, not {space}; expected {expected} comma-separated numbers"
+    )]
     HexNeedsRgb {
         text: String,
         space: String,

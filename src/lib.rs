@@ -13,6 +13,7 @@ pub mod error;
 pub mod models;
 pub mod recovery;
 pub mod render;
+pub mod report;
 pub mod simd;
 pub mod spectra;
 pub mod temperature;

@@ -8,6 +8,7 @@
 
 mod color;
 mod convert;
+mod fields;
 mod image;
 mod input;
 mod output;

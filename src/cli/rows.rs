@@ -25,7 +25,9 @@ use prism::colorimetry::{KM, Tristimulus, Xyz, XyzWeights};
 use prism::spectra::SampledSpectrum;
 use rayon::prelude::*;
 
-use super::color::{self, Needs, Setup};
+use prism::report::{self, Setup, White};
+
+use super::fields;
 use super::output::{self, Sink};
 use super::{CliError, CliResult, Field, Format};
 
@@ -213,7 +215,9 @@ fn prepare(setup: &Setup, template: &SampledSpectrum) -> prism::Result<Prepared>
     match &setup.reflectance {
         Some(t) => Ok(Prepared {
             weights: t.weights_like(template)?,
-            white: t.xyz(&color::perfect_reflector(template)?)?.to_unit_scale(),
+            white: t
+                .xyz(&report::perfect_reflector(template)?)?
+                .to_unit_scale(),
         }),
         None => {
             let t = Tristimulus::new(setup.observer, None, setup.method)?;
@@ -808,7 +812,7 @@ pub fn run(
     let prepared = prepare(setup, &template).map_err(|e| {
         CliError::data(format!(
             "{source}:{header_line}: header wavelengths: {e}{}",
-            color::hint(&e)
+            fields::hint(&e)
         ))
     })?;
     let stem = Path::new(&source)
@@ -817,7 +821,7 @@ pub fn run(
         .unwrap_or(&source)
         .to_owned();
 
-    let white = color::White::new(setup, prepared.white);
+    let white = White::new(setup, prepared.white);
     let job = Job {
         source: &source,
         header: &header,
@@ -888,7 +892,7 @@ pub fn run(
             if done == 0 {
                 match format {
                     Format::Json => pending.push("[\n".into()),
-                    Format::Csv => pending.push(output::csv_line(&color::csv_header(fields))),
+                    Format::Csv => pending.push(output::csv_line(&fields::csv_header(fields))),
                     Format::Table => {}
                 }
             }
@@ -1017,7 +1021,7 @@ struct Job<'a> {
     header: &'a Header,
     weights: &'a XyzWeights,
     setup: &'a Setup,
-    white: &'a color::White,
+    white: &'a White,
     fields: &'a [Field],
     format: Format,
     swatch: bool,
@@ -1220,7 +1224,7 @@ impl Job<'_> {
     ) -> CliResult<String> {
         let (setup, source) = (self.setup, self.source);
         let cs = setup.colourspace;
-        let needs = Needs::of(self.fields);
+        let needs = fields::needs(self.fields);
         out.clear();
         out.reserve(piece.xyz.len() * 160);
         for (i, ((local, name), xyz)) in piece.rows.iter().zip(&piece.xyz).enumerate() {
@@ -1265,18 +1269,18 @@ impl Job<'_> {
             } else {
                 name.clone().into_owned()
             };
-            let c = color::derive(setup, owned, report, rel, self.white, needs);
+            let c = report::derive(setup, owned, report, rel, self.white, needs);
             match self.format {
                 Format::Json => {
                     out.push_str(if first && i == 0 { "  " } else { ",\n  " });
-                    out.push_str(&color::json_object(&c, self.fields, cs));
+                    out.push_str(&fields::json_object(&c, self.fields, cs));
                 }
-                Format::Csv => color::csv_record_into(&mut out, &name, &c, self.fields, cs),
+                Format::Csv => fields::csv_record_into(&mut out, &name, &c, self.fields, cs),
                 Format::Table => {
                     if !(first && i == 0) {
                         out.push('\n');
                     }
-                    color::table_entry(&mut out, &c, self.fields, cs, self.swatch);
+                    fields::table_entry(&mut out, &c, self.fields, cs, self.swatch);
                 }
             }
         }

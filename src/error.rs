@@ -181,6 +181,23 @@ pub enum Error {
         components: String,
     },
 
+    #[error("{at}: {message}")]
+    Input { at: String, message: String },
+
+    #[error(
+        "'{arg}' is neither an existing file nor a known input: unknown illuminant '{arg}'; \
+         known: {known}; or planck:K, daylight:K, colorchecker[:NAME], '-'"
+    )]
+    UnknownInput { arg: String, known: String },
+
+    #[error(
+        "'{arg}': '{text}' is not a temperature; expected a number of kelvin, e.g. planck:3200"
+    )]
+    NotATemperature { arg: String, text: String },
+
+    #[error("'{arg}': {error}")]
+    BuiltInParameter { arg: String, error: Box<Error> },
+
     #[error("CSV line {line}: {message}")]
     Csv { line: u64, message: String },
 }

@@ -10,6 +10,7 @@ pub mod colorimetry;
 pub mod data;
 pub mod difference;
 pub mod error;
+pub mod io;
 pub mod models;
 pub mod recovery;
 pub mod render;

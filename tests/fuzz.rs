@@ -15,9 +15,7 @@
 //! location); every acceptance is valid data (finite, strictly increasing
 //! wavelengths, finite values; finite pixels).
 //!
-//! The JSON reader lives in the binary (`src/cli/input.rs`), not in the
-//! library: it is compiled into this test from its source file (below)
-//! with a stand-in for the two CLI types it uses, so it is fuzzed
+//! The JSON reader is the library's (`prism::io::spectrum`), fuzzed
 //! in-process. The argument parsers are private to the binary, so they are
 //! fuzzed through the binary itself (`CARGO_BIN_EXE_prism`), one process
 //! per case.
@@ -32,45 +30,14 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
+use prism::Error;
+use prism::io::spectrum;
 use prism::render::frame::render;
 use prism::render::scene::Scene;
 use prism::spectra::{NamedSpectrum, SampledSpectrum, read_csv, read_csv_str};
 use proptest::prelude::*;
 use proptest::test_runner::{TestCaseError, TestRunner};
 use serde_json::{Value, json};
-
-// ---------------------------------------------------------------------------
-// The binary's JSON reader, compiled in from its source
-// ---------------------------------------------------------------------------
-
-/// Stand-in for `prism`'s `cli::CliError` (src/cli/mod.rs): what
-/// `input.rs` needs of it.
-#[derive(Debug)]
-pub struct CliError {
-    pub code: i32,
-    pub message: String,
-}
-
-impl CliError {
-    pub fn data(message: impl Into<String>) -> Self {
-        CliError {
-            code: 1,
-            message: message.into(),
-        }
-    }
-    pub fn usage(message: impl Into<String>) -> Self {
-        CliError {
-            code: 2,
-            message: message.into(),
-        }
-    }
-}
-
-pub type CliResult<T> = std::result::Result<T, CliError>;
-
-#[allow(dead_code)]
-#[path = "../src/cli/input.rs"]
-mod input;
 
 // ---------------------------------------------------------------------------
 // Running a target
@@ -363,7 +330,7 @@ fn json_text() -> BoxedStrategy<String> {
 }
 
 fn check_json_bytes(bytes: &[u8], ext: Option<&str>) -> Result<(), TestCaseError> {
-    match input::parse_bytes("fuzz.json", bytes, ext) {
+    match spectrum::parse_bytes("fuzz.json", bytes, ext) {
         Ok(inputs) => {
             prop_assert!(!inputs.is_empty());
             for i in &inputs {
@@ -372,9 +339,14 @@ fn check_json_bytes(bytes: &[u8], ext: Option<&str>) -> Result<(), TestCaseError
             }
         }
         Err(e) => {
-            prop_assert!(e.code == 1, "bad data is exit 1: {e:?}");
-            prop_assert!(e.message.starts_with("fuzz.json"), "names the file: {e:?}");
-            prop_assert!(e.message.len() > "fuzz.json: ".len(), "{e:?}");
+            // Error::Input is bad data: `prism` exits 1 on it.
+            prop_assert!(
+                matches!(e, Error::Input { .. }),
+                "bad data is exit 1: {e:?}"
+            );
+            let message = e.to_string();
+            prop_assert!(message.starts_with("fuzz.json"), "names the file: {e:?}");
+            prop_assert!(message.len() > "fuzz.json: ".len(), "{e:?}");
         }
     }
     Ok(())

@@ -13,6 +13,7 @@ pub mod error;
 pub mod io;
 pub mod models;
 pub mod recovery;
+#[cfg(feature = "render")]
 pub mod render;
 pub mod report;
 pub mod simd;

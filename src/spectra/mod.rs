@@ -1,6 +1,7 @@
 //! Spectra and their sampling: [`SpectralShape`], [`SampledSpectrum`],
 //! interpolation / extrapolation, and CSV input.
 
+#[cfg(feature = "render")]
 pub mod fichet2021;
 pub mod interpolation;
 pub mod io;

@@ -5,8 +5,11 @@ use prism::colorimetry::{KM, Tristimulus, XyzWeights};
 use prism::report::{self, Setup};
 use prism::spectra::SampledSpectrum;
 
-use super::LAYOUT;
 use crate::cli::{CliError, CliResult};
+
+/// The layout `--rows` expects, for messages.
+pub(super) const LAYOUT: &str = "expected a header row of wavelengths in nm (optionally after a name \
+     column: 'name,380,385,…'), then one spectrum per row";
 
 /// The header: the delimiter, whether a name column leads, the wavelengths.
 pub(super) struct Header {

@@ -5,7 +5,7 @@
 //! skipped; `,`, `;` or tab delimited (the header's delimiter holds for the
 //! whole file).  The file is read in chunks of whole lines (256 KB growing
 //! to [`CHUNK_BYTES`](reader::CHUNK_BYTES), shrinking again towards a file's end) by a reader
-//! thread; each chunk is cut at line ends into [`PIECES`] pieces, and one
+//! thread; each chunk is cut at line ends into [`PIECES`](piece::PIECES) pieces, and one
 //! rayon task per piece parses its lines (memchr for line ends; cells of a
 //! learnt `DDD.DDDD` layout four at a time with AVX2, others by an
 //! eight-bytes-at-a-time decimal parser) and integrates them with one
@@ -35,16 +35,10 @@ use prism::spectra::SampledSpectrum;
 use super::fields;
 use super::output::{self, Sink};
 use super::{CliError, CliResult, Field, Format};
-use header::{parse_header, prepare, utf8};
-use piece::{BLOCK_ROWS, Job};
+use header::{LAYOUT, parse_header, prepare, utf8};
+use piece::{BLOCK_ROWS, Job, PIECES};
 use progress::Progress;
 use reader::{Chunk, open, read_chunks};
-
-const LAYOUT: &str = "expected a header row of wavelengths in nm (optionally after a name \
-     column: 'name,380,385,…'), then one spectrum per row";
-
-/// Pieces a chunk is split into for parsing and rendering in parallel.
-const PIECES: usize = 32;
 
 /// Stream `arg` (a file or '-') through `prism color`.
 pub fn run(

@@ -10,11 +10,13 @@ use prism::colorimetry::{Xyz, XyzWeights};
 use prism::report::{self, Setup, White};
 use rayon::prelude::*;
 
-use super::PIECES;
 use super::header::Header;
 use super::row::{parse_row, unquote};
 use crate::cli::fields;
 use crate::cli::{CliError, CliResult, Field, Format};
+
+/// Pieces a chunk is split into for parsing and rendering in parallel.
+pub(super) const PIECES: usize = 32;
 
 /// Rows parsed before each call of the batch kernel within a piece.
 pub(super) const BLOCK_ROWS: usize = 64;

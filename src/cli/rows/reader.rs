@@ -6,7 +6,7 @@ use std::io::{BufRead, BufReader};
 use std::ops::Range;
 use std::path::Path;
 
-use super::LAYOUT;
+use super::header::LAYOUT;
 use crate::cli::{CliError, CliResult};
 
 /// Raw input read ahead by the reader thread: whole lines (the last one may

@@ -164,7 +164,7 @@ pub fn perfect_reflector(sd: &SampledSpectrum) -> Result<SampledSpectrum> {
 }
 
 /// The reference white and what follows from it alone, built once per white
-/// rather than once per colour (`--rows` shares one over every row).
+/// rather than once per colour (a batch on one grid shares one).
 #[derive(Clone, Debug)]
 pub struct White {
     /// XYZ, Y = 1.

@@ -147,6 +147,57 @@ pub enum Error {
         known: String,
     },
 
+    #[error("'{text}' is not a hex colour; expected #rrggbb or #rgb")]
+    NotHex { text: String },
+
+    #[error(
+        "'{text}': a #rrggbb value is RGB, not {space}; expected {expected} comma-separated numbers"
+    )]
+    HexNeedsRgb {
+        text: String,
+        space: String,
+        expected: usize,
+    },
+
+    #[error(
+        "'{text}' has {got} component(s); expected {expected} comma-separated numbers ({components})"
+    )]
+    ComponentCount {
+        text: String,
+        got: usize,
+        expected: usize,
+        components: String,
+    },
+
+    #[error(
+        "'{text}': component {index} ('{component}') is not a finite number; \
+         expected {expected} comma-separated numbers ({components})"
+    )]
+    ComponentNotANumber {
+        text: String,
+        index: usize,
+        component: String,
+        expected: usize,
+        components: String,
+    },
+
+    #[error("{at}: {message}")]
+    Input { at: String, message: String },
+
+    #[error(
+        "'{arg}' is neither an existing file nor a known input: unknown illuminant '{arg}'; \
+         known: {known}; or planck:K, daylight:K, colorchecker[:NAME], '-'"
+    )]
+    UnknownInput { arg: String, known: String },
+
+    #[error(
+        "'{arg}': '{text}' is not a temperature; expected a number of kelvin, e.g. planck:3200"
+    )]
+    NotATemperature { arg: String, text: String },
+
+    #[error("'{arg}': {error}")]
+    BuiltInParameter { arg: String, error: Box<Error> },
+
     #[error("CSV line {line}: {message}")]
     Csv { line: u64, message: String },
 }

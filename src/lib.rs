@@ -31,7 +31,9 @@ pub mod io;
 pub mod math;
 pub mod models;
 pub mod recovery;
+#[cfg(feature = "render")]
 pub mod render;
+pub mod report;
 pub mod simd;
 pub mod spectra;
 pub mod temperature;

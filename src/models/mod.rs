@@ -17,4 +17,5 @@ pub mod cie_luv;
 pub mod cie_ucs;
 pub mod cie_xyy;
 pub mod common;
+pub mod convert;
 pub mod rgb;

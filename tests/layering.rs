@@ -42,18 +42,6 @@ const LAYERS: &[&[&str]] = &[
     &["cli"],                       // L10: the command line (binary)
 ];
 
-/// File cycles known and still to be removed (each: its files, any order).
-/// The test passes over exactly these; one that no longer exists fails it
-/// ("remove it from the list"), so the list only shrinks.
-const CYCLES_TO_REMOVE: &[&[&str]] = &[
-    &["src/cli/color.rs", "src/cli/rows.rs"],
-    &[
-        "src/render/frame.rs",
-        "src/render/geometry.rs",
-        "src/render/whitted.rs",
-    ],
-];
-
 /// The crate's library name, as the binary imports it.
 const LIBRARY: &str = "prism";
 
@@ -405,18 +393,11 @@ fn cycles(tree: &ModuleTree, edges: &[Edge]) -> Vec<String> {
         }
     }
     let mut out = Vec::new();
-    let mut known: BTreeSet<BTreeSet<String>> = CYCLES_TO_REMOVE
-        .iter()
-        .map(|c| c.iter().map(|f| f.to_string()).collect())
-        .collect();
     for component in s.components.iter().filter(|c| c.len() > 1) {
         let names: Vec<String> = component
             .iter()
             .map(|&f| tree.relative(&tree.files[f].path))
             .collect();
-        if known.remove(&names.iter().cloned().collect()) {
-            continue;
-        }
         out.push(format!("  file cycle: {}", names.join(" ⇄ ")));
         for &f in component {
             for e in &next[f] {
@@ -431,11 +412,6 @@ fn cycles(tree: &ModuleTree, edges: &[Edge]) -> Vec<String> {
                 }
             }
         }
-    }
-    for gone in known {
-        out.push(format!(
-            "  no longer a cycle, remove it from CYCLES_TO_REMOVE: {gone:?}"
-        ));
     }
     out
 }

@@ -19,6 +19,7 @@ pub mod kernel;
 pub mod lighting;
 pub mod pipeline;
 pub mod plan;
+pub mod sampling;
 pub mod scene;
 pub mod whitted;
 mod wireframe;

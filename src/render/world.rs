@@ -261,7 +261,7 @@ mod tests {
     use super::*;
     use crate::render::geometry::UnitShape;
     use crate::render::lighting::{Light, LightModel};
-    use crate::render::whitted::Rng;
+    use crate::render::sampling::Rng;
     use glam::{DMat4, DVec4};
 
     /// A shadow mask never drops a shape that blocks a shadow ray from a

@@ -384,7 +384,7 @@ fn unit_cube(oo: DVec3, od: DVec3, t_min: f64, t_max: f64) -> Option<(f64, DVec3
 mod tests {
     use super::*;
 
-    struct Uniform(crate::render::whitted::Rng);
+    struct Uniform(crate::render::sampling::Rng);
     impl Uniform {
         fn range(&mut self, r: std::ops::Range<f64>) -> f64 {
             r.start + (r.end - r.start) * self.0.uniform()
@@ -411,7 +411,7 @@ mod tests {
     /// as in object space, to rounding.
     #[test]
     fn eye_forms_match_object_space() {
-        let mut rng = Uniform(crate::render::whitted::Rng::new(7, 1));
+        let mut rng = Uniform(crate::render::sampling::Rng::new(7, 1));
         let mut hits = 0;
         for case in 0..200 {
             let v: Vec<f64> = (0..8).map(|_| rng.range(-1.0..1.0)).collect();
@@ -460,7 +460,7 @@ mod tests {
     /// camera's row is.  And it does cull (most random pairs miss).
     #[test]
     fn fans_never_cull_a_hit() {
-        let mut rng = Uniform(crate::render::whitted::Rng::new(7, 1));
+        let mut rng = Uniform(crate::render::sampling::Rng::new(7, 1));
         let (mut culled, mut hit) = (0, 0);
         for case in 0..3000 {
             let v: Vec<f64> = (0..8).map(|_| rng.range(-1.0..1.0)).collect();

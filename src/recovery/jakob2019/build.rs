@@ -116,7 +116,7 @@ pub fn build_table_with(fitter: &Fitter, resolution: usize) -> Result<Table> {
 /// From [`Fitter::coefficient_gradient`] (exact at the fitted node) and
 /// the node's RGB: r_l = z, r_{l+1} = x z, r_{l+2} = y z; 0 where the
 /// gradient is undefined, limited to ±65504 (f16).
-fn tangent_slopes(
+pub(super) fn tangent_slopes(
     fitter: &Fitter,
     l: usize,
     coefficients: &Coefficients,

@@ -214,7 +214,7 @@ impl Fitter {
     /// the implicit function theorem on Lab(n) = Lab_target(rgb): J⁻¹ ·
     /// d Lab_target / d rgb, J = d Lab / d n.  Exact where the fit is
     /// (its residual is 0); None where J is singular.  The table's exact
-    /// Hermite tangents ([`build_table_with`]).
+    /// Hermite tangents ([`build_table_with`](super::build_table_with)).
     pub fn coefficient_gradient(
         &self,
         coefficients: &Coefficients,

@@ -13,11 +13,11 @@ use crate::error::{Error, Result};
 
 impl Table {
     /// Coefficients for linear `rgb` by tricubic interpolation of the
-    /// table.  The fast path: no error is computed (use [`Jakob2019`] for
+    /// table.  The fast path: no error is computed (use [`Jakob2019`](super::Jakob2019) for
     /// that).
     ///
     /// What is interpolated is q √z: q the quadratic a t² + b t + c at the
-    /// three [`SAMPLE_WAVELENGTHS`] (a fixed linear map of the normalised
+    /// three [`SAMPLE_WAVELENGTHS`](super::SAMPLE_WAVELENGTHS) (a fixed linear map of the normalised
     /// coefficients, undone by the 3 × 3 inverse Vandermonde matrix), z
     /// the largest channel.  Towards black the fit's coefficients run off
     /// as 1 / √z (the sigmoid's tail, S(q) ≈ 1 / 4q², keeps the shape) and
@@ -25,16 +25,16 @@ impl Table {
     /// monomial coefficients cancel and their f16 tangents would move the
     /// colour 7 × more.  The interpolation is cubic Hermite on each axis
     /// with the fit's *exact* first derivatives as tangents
-    /// ([`Fitter::coefficient_gradient`], stored per node in the table's
+    /// ([`Fitter::coefficient_gradient`](super::Fitter::coefficient_gradient), stored per node in the table's
     /// tangent files) and central differences of those for the mixed
     /// terms.  Finite-difference tangents on these non-uniform nodes are
     /// only first-order accurate: with them (and R / z at the three
     /// wavelengths interpolated, the previous scheme) the worst colour was
     /// ΔE2000 0.016.  It is evaluated in its corner form: per axis
     /// p(d) = h₀₀ f_k + h₁₀ t0 Δ_k + h₀₁ f_{k+1} + h₁₁ t1 Δ_{k+1}
-    /// ([`hermite_basis`]; Δ a tangent in units of v_{k+1} − v_{k−1}), so
+    /// ([`hermite_basis`](super::table::hermite_basis); Δ a tangent in units of v_{k+1} − v_{k−1}), so
     /// the tensor product is a sum over the cell's 8 corners of f and its 7
-    /// tangent terms, which each [`Node`] stores (the terms as f16): 8 cache
+    /// tangent terms, which each [`Node`](super::table::Node) stores (the terms as f16): 8 cache
     /// lines a lookup instead of ~28, 24 FMAs of 8 lanes.
     ///
     /// Whitish colours (every channel above ½) are looked up as their
@@ -50,13 +50,13 @@ impl Table {
     /// (`cargo run --release --example jakob_accuracy 2000000`).  Two
     /// limits keep the cubic from running off where q √z bends sharply
     /// (very dark purples): each tangent at most its steeper secant, and
-    /// the value within its cell's corner range widened by [`MARGIN`].  (Trilinear on coefficients, pbrt's way, with
+    /// the value within its cell's corner range widened by [`MARGIN`](super::cell::MARGIN).  (Trilinear on coefficients, pbrt's way, with
     /// uniform x, y: 0.10 on the grid, 3.1 at random.)
-    /// [`Jakob2019::recover`] reports the error and
-    /// [`Jakob2019::recover_bounded`] refines by a direct fit.
+    /// [`Jakob2019::recover`](super::Jakob2019::recover) reports the error and
+    /// [`Jakob2019::recover_bounded`](super::Jakob2019::recover_bounded) refines by a direct fit.
     /// Components are clamped to [0, 1] first (NaN → 0), so any
     /// input gives a valid reflectance; for RGB outside the cube that is a
-    /// different colour, which [`Jakob2019::recover`] reports.
+    /// different colour, which [`Jakob2019::recover`](super::Jakob2019::recover) reports.
     #[inline]
     pub fn lookup(&self, rgb: [f64; 3]) -> Coefficients {
         Coefficients::from_normalised(self.lookup_normalised(rgb))
@@ -76,7 +76,7 @@ impl Table {
     }
 
     /// The per-texel fast path: [`lookup_normalised`](Self::lookup_normalised)
-    /// in f32 (the table's precision), for [`eval_normalised_f32`]; both in
+    /// in f32 (the table's precision), for [`eval_normalised_f32`](super::eval_normalised_f32); both in
     /// one call: [`spectrum_f32`](Self::spectrum_f32); many at once:
     /// [`spectra_f32`](Self::spectra_f32) (the fastest: it prefetches the
     /// table a few lookups ahead).
@@ -91,8 +91,8 @@ impl Table {
     }
 
     /// One RGB's reflectance at the normalised wavelengths `t`
-    /// ([`normalised_wavelengths`]) into `out` (the shorter length wins):
-    /// [`lookup_f32`](Self::lookup_f32) then [`eval_normalised_f32`] in one
+    /// ([`normalised_wavelengths`](super::normalised_wavelengths)) into `out` (the shorter length wins):
+    /// [`lookup_f32`](Self::lookup_f32) then [`eval_normalised_f32`](super::eval_normalised_f32) in one
     /// CPU dispatch.  For many texels prefer [`spectra_f32`](Self::spectra_f32):
     /// a lookup whose table lines are not in cache waits on memory (here
     /// ≈ 180 ns per RGB at 32 wavelengths for back-to-back calls on random
@@ -200,10 +200,10 @@ impl Table {
 
     /// Reflectances of many linear RGB (clamped to [0, 1], as
     /// [`lookup`](Self::lookup)) at the normalised wavelengths `t`
-    /// ([`normalised_wavelengths`]): spectrum i is
+    /// ([`normalised_wavelengths`](super::normalised_wavelengths)): spectrum i is
     /// `out[i · t.len() .. (i + 1) · t.len()]`.  One CPU dispatch for the
     /// batch; the kernels are those of [`lookup_f32`](Self::lookup_f32) and
-    /// [`eval_normalised_f32`], and the table lines of lookup i + 4 are
+    /// [`eval_normalised_f32`](super::eval_normalised_f32), and the table lines of lookup i + 4 are
     /// prefetched before lookup i reads its own: for random colours (the
     /// table, 50 MB, does not stay in cache) this hides most of the memory
     /// latency a single [`spectrum_f32`](Self::spectrum_f32) waits for.
@@ -487,10 +487,10 @@ mod tests {
         [0, 1, 2].map(|q| b[0] * f0[q] + b[1] * h * t0[q] + b[2] * f1[q] + b[3] * h * t1[q])
     }
 
-    /// The corner form ([`Node`]: f + f16 tangents and differences,
+    /// The corner form ([`Node`](super::table::Node): f + f16 tangents and differences,
     /// [`Cell::sum`]) is the Hermite interpolant: at the nodes it returns
     /// the node's q √z, and along x between nodes the 1-D Hermite of
-    /// [`hermite_along_x`], limited as the lookup limits it ([`MARGIN`]) —
+    /// [`hermite_along_x`], limited as the lookup limits it ([`MARGIN`](super::cell::MARGIN)) —
     /// measured worst 1.9e-7 relative to the largest
     /// |q √z| of the cell (f32 arithmetic; bound 1e-5).
     #[test]

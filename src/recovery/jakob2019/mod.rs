@@ -43,7 +43,7 @@
 //!   spectrum under the 1931 observer Z = 1.08883); without this, RGB
 //!   (1, 1, 1) would be unreachable by ΔE00 ≈ 0.013, an artefact of the
 //!   rounded matrix rather than of the method.  The error reported
-//!   everywhere is ΔE2000 ([`delta_e_cie2000`]) between the two.
+//!   everywhere is ΔE2000 ([`delta_e_cie2000`](crate::difference::delta_e_cie2000)) between the two.
 //!
 //! # Failure, made visible
 //!
@@ -52,7 +52,7 @@
 //! components > 1).  colour-science silently returns its best fit there.
 //! prism returns every result together with its round-trip ΔE2000
 //! ([`Recovery`], [`Fit`]); the `_bounded` variants return
-//! [`Error::OutOfDomain`] when it exceeds the caller's bound.  No input
+//! [`Error::OutOfDomain`](crate::Error::OutOfDomain) when it exceeds the caller's bound.  No input
 //! panics or produces NaN: non-finite RGB gives ΔE = ∞ (and an error from
 //! the bounded variants).
 //!
@@ -169,7 +169,7 @@ impl<'a> Jakob2019<'a> {
     }
 
     /// Table lookup, refined by a direct fit from it when its error exceeds
-    /// `max_delta_e`; [`Error::OutOfDomain`] if even the fit exceeds it
+    /// `max_delta_e`; [`Error::OutOfDomain`](crate::Error::OutOfDomain) if even the fit exceeds it
     /// (the colour is outside what a reflectance reaches, to that bound) or
     /// `rgb` is not finite.
     pub fn recover_bounded(&self, rgb: [f64; 3], max_delta_e: f64) -> Result<Recovery> {

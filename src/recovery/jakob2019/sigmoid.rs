@@ -152,7 +152,7 @@ pub fn normalised_wavelengths(nm: &[f32]) -> Vec<f32> {
 
 /// R = S(a t² + b t + c) at each normalised wavelength `t` into `out` (the
 /// shorter length wins): the per-texel evaluation, with
-/// [`Table::lookup_f32`].  AVX2 + FMA when present (8 wavelengths a step,
+/// [`Table::lookup_f32`](super::Table::lookup_f32).  AVX2 + FMA when present (8 wavelengths a step,
 /// the scalar reference's formula with IEEE square root and division),
 /// else the scalar reference [`eval_normalised_f32_scalar`];
 /// `PRISM_SIMD=scalar` forces it.

@@ -32,7 +32,7 @@ pub struct Table {
 /// One table node as the lookup reads it: f = n √z, n the node's three
 /// normalised coefficients q, and `d[q][m]`, m = dx + 2 dy + 4 dz ∈ 1..8:
 /// for m = 1, 2, 4 the exact tangent along x, y, z in central-difference
-/// units ([`tangent_slopes`]: ∂f/∂v · (v_{i+1} − v_{i−1})), for the mixed
+/// units ([`tangent_slopes`](super::build::tangent_slopes): ∂f/∂v · (v_{i+1} − v_{i−1})), for the mixed
 /// m the central differences of those (Δ f_i = f_{i+1} − f_{i−1}, indices
 /// clamped: m = 3 is Δy of the x tangent, 5 Δz of x, 6 Δz of y, 7 Δz Δy of
 /// x), as f16 bits (`d[q][0]` is 0).
@@ -184,7 +184,7 @@ fn vandermonde_inverse(t: [f64; 3]) -> [[f64; 3]; 3] {
 /// units of the interval (½ on a uniform grid: Catmull-Rom; 1 at the
 /// table's edges: one-sided).
 #[inline(always)]
-fn hermite_basis(d: f32, t0: f32, t1: f32) -> [f32; 4] {
+pub(super) fn hermite_basis(d: f32, t0: f32, t1: f32) -> [f32; 4] {
     let d2 = d * d;
     let d3 = d2 * d;
     let h00 = 2.0 * d3 - 3.0 * d2 + 1.0;
@@ -242,7 +242,7 @@ impl Table {
     /// A table from its parts per largest channel, `resolution³` each,
     /// index `(k · n + j) · n + i`: the normalised coefficients, and each
     /// node's tangents `slopes[l][idx][axis][q]` of q √z, q the quadratic
-    /// at the [`SAMPLE_WAVELENGTHS`] ([`tangent_slopes`]; the table holds
+    /// at the [`SAMPLE_WAVELENGTHS`] ([`tangent_slopes`](super::build::tangent_slopes); the table holds
     /// them as f16, so they are rounded to it here).
     pub fn from_parts(
         resolution: usize,

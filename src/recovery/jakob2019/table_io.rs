@@ -81,7 +81,7 @@ impl Table {
     /// | 0 | 4 bytes | magic `PJT1` ([`TANGENT_MAGIC`]) |
     /// | 4 | u32 | resolution n |
     /// | 8 | u32 | largest channel l |
-    /// | 12 | n³ × 9 × f16 | per node (index as the part's): for x, y, z, the tangent of q √z, q = the quadratic at the [`SAMPLE_WAVELENGTHS`] ([`tangent_slopes`]) |
+    /// | 12 | n³ × 9 × f16 | per node (index as the part's): for x, y, z, the tangent of q √z, q = the quadratic at the [`SAMPLE_WAVELENGTHS`](super::SAMPLE_WAVELENGTHS) ([`tangent_slopes`](super::build::tangent_slopes)) |
     ///
     /// Errors: `l` > 2 ([`Error::OutOfDomain`]).
     pub fn tangents_to_bytes(&self, l: usize) -> Result<Vec<u8>> {

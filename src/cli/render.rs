@@ -11,7 +11,7 @@ use super::{CliError, CliResult, output};
 
 #[derive(Args, Debug)]
 pub struct RenderArgs {
-    /// The scene (JSON; format in the README).
+    /// The scene (JSON; format in docs/scene.md).
     pub scene: PathBuf,
     /// Output image: .png (8-bit) or .exr (linear float), written atomically.
     #[arg(short, long)]

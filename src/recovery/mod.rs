@@ -16,7 +16,7 @@
 //! |---|---|---|
 //! | [`Method::Smits1999`] | sRGB primaries, white **E** ([`smits1999::colourspace`]) | colour-science's: the native 10-bin spectrum, CIE 1931 2°, illuminant E, Integration, then that colourspace ([`RoundTrip::smits1999`]); approximate by design (ΔE2000 ≤ 3.32 in the cube) |
 //! | [`Method::Mallett2019`] | sRGB primaries, white of the tabulated D65 spectrum (xy ≈ 0.312721, 0.329031; [`mallett2019::paper_colourspace`]) — the IEC sRGB white to 1e-5 | the paper's: the native 81-bin spectrum, CIE 1931 2° × D65 at 380–780 nm @ 5 nm, plain sum, that colourspace ([`RoundTrip::mallett2019_paper`]); exact (≤ 3e-6) in the cube |
-//! | [`Method::Jakob2019`] | IEC 61966-2-1 sRGB (D65, the standard's matrices) | [`jakob2019::Jakob2019::srgb`]'s: the sigmoid on the 1 nm grid 360–830 nm, CIE 1931 2°, D65, Integration, Lab of the spectrum relative to the perfect reflector and of the target relative to RGB (1, 1, 1) (see [`jakob2019`]); table lookup, ≤ 0.043 in the cube |
+//! | [`Method::Jakob2019`] | IEC 61966-2-1 sRGB (D65, the standard's matrices) | [`jakob2019::Jakob2019::srgb`]'s: the sigmoid on the 1 nm grid 360–830 nm, CIE 1931 2°, D65, Integration, Lab of the spectrum relative to the perfect reflector and of the target relative to RGB (1, 1, 1) (see [`jakob2019`]); table lookup, ≤ 0.01 in the cube (tested; figures in docs/accuracy.md) |
 //!
 //! The three whites are D65, or E for Smits. The ΔE is that of the method's
 //! *native* spectrum (Smits's 10 bins, Mallett's 81, Jakob's analytic

@@ -15,7 +15,7 @@
 //! structure of arrays, wavelengths in the outer loop, four accumulator
 //! sets, no horizontal sums) and wavelengths in the lanes (one pixel at a
 //! time, 8 wavelengths per step, a horizontal sum per pixel).  The faster —
-//! pixels in lanes, figures in docs/DESIGN.md — is [`shade_tile`]; the
+//! pixels in lanes, figures in docs/performance.md — is [`shade_tile`]; the
 //! other stays for the bench.  Each runs at the [`crate::simd::level`]
 //! chosen at run time; [`shade_tile_scalar`] is the plain reference the
 //! tests trust.

@@ -3,7 +3,7 @@
 //! Parsing reports the JSON path of a bad or unknown key
 //! (`lights[2].spot_kutoff: unknown field …`, via serde_path_to_error);
 //! [`Scene::validate`] then checks values with their paths
-//! (`lights[2].spot_cutoff: 120 is outside [0, 90] ∪ {180}`).  The README
+//! (`lights[2].spot_cutoff: 120 is outside [0, 90] ∪ {180}`).  `docs/scene.md`
 //! documents the format with examples.
 //!
 //! The records (`schema`: every JSON object is a `*Spec`, the whole file a

@@ -27,7 +27,6 @@
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use prism::Error;
@@ -38,6 +37,8 @@ use prism::spectra::{NamedSpectrum, SampledSpectrum, read_csv, read_csv_str};
 use proptest::prelude::*;
 use proptest::test_runner::{TestCaseError, TestRunner};
 use serde_json::{Value, json};
+
+mod common;
 
 // ---------------------------------------------------------------------------
 // Running a target
@@ -922,40 +923,6 @@ fn outputs(args: &[String]) -> Vec<String> {
     out
 }
 
-/// Run the binary in `dir` with `args`, stdin empty, at most `limit`;
-/// stdout and stderr go to files (a pipe would block a large output).
-fn run_prism(dir: &Path, args: &[String], limit: Duration) -> (Option<i32>, String, String) {
-    let capture = tempfile::tempdir().expect("temp dir");
-    let (out_path, err_path) = (capture.path().join("out"), capture.path().join("err"));
-    let mut child = Command::new(env!("CARGO_BIN_EXE_prism"))
-        .args(args)
-        .current_dir(dir)
-        .stdin(Stdio::null())
-        .stdout(std::fs::File::create(&out_path).expect("stdout file"))
-        .stderr(std::fs::File::create(&err_path).expect("stderr file"))
-        .spawn()
-        .expect("prism starts");
-    let start = Instant::now();
-    let status = loop {
-        if let Some(s) = child.try_wait().expect("wait") {
-            break Some(s);
-        }
-        if start.elapsed() > limit {
-            let _ = child.kill();
-            let _ = child.wait();
-            break None;
-        }
-        std::thread::sleep(Duration::from_millis(1));
-    };
-    let read =
-        |p: &Path| String::from_utf8_lossy(&std::fs::read(p).unwrap_or_default()).into_owned();
-    (
-        status.and_then(|s| s.code()),
-        read(&out_path),
-        read(&err_path),
-    )
-}
-
 fn case_dir() -> tempfile::TempDir {
     let dir = tempfile::tempdir().expect("temp dir");
     for (name, text) in [
@@ -983,7 +950,7 @@ fn cli_target(cases: u32) {
                 (p, old)
             })
             .collect();
-        let (code, _out, err) = run_prism(dir.path(), &args, Duration::from_secs(60));
+        let (code, _out, err) = common::run_limited(&args, dir.path(), Duration::from_secs(60));
         let Some(code) = code else {
             // A valid but slow request (none is expected at these sizes).
             let mut h = hung.take();

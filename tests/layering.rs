@@ -434,7 +434,6 @@ fn rust_files(dir: &Path) -> Vec<PathBuf> {
 fn strip(text: &str) -> String {
     let c: Vec<char> = text.chars().collect();
     let mut out = String::with_capacity(text.len());
-    let blank = |out: &mut String, ch: char| out.push(if ch == '\n' { '\n' } else { ' ' });
     let mut i = 0;
     while i < c.len() {
         let at = |k: usize| c.get(k).copied().unwrap_or('\0');
@@ -496,42 +495,40 @@ fn strip(text: &str) -> String {
                 i += 1;
             }
         } else if at(i) == '"' {
-            out.push(' ');
-            i += 1;
-            while i < c.len() && c[i] != '"' {
-                if c[i] == '\\' {
-                    out.push(' ');
-                    i += 1;
-                }
-                if i < c.len() {
-                    blank(&mut out, c[i]);
-                    i += 1;
-                }
-            }
-            out.push(' ');
-            i += 1;
+            i = blank_quoted(&c, i, '"', &mut out);
         } else if at(i) == '\'' && (at(i + 1) == '\\' || at(i + 2) == '\'') {
             // A char literal ('x', '\n', '\u{…}'), not a lifetime.
-            out.push(' ');
-            i += 1;
-            while i < c.len() && c[i] != '\'' {
-                if c[i] == '\\' {
-                    out.push(' ');
-                    i += 1;
-                }
-                if i < c.len() {
-                    blank(&mut out, c[i]);
-                    i += 1;
-                }
-            }
-            out.push(' ');
-            i += 1;
+            i = blank_quoted(&c, i, '\'', &mut out);
         } else {
             out.push(c[i]);
             i += 1;
         }
     }
     out
+}
+
+/// A blank for `ch` (newlines kept, so line numbers stay).
+fn blank(out: &mut String, ch: char) {
+    out.push(if ch == '\n' { '\n' } else { ' ' });
+}
+
+/// Blanks the literal quoted by `quote` that opens at `c[i]` (escapes
+/// skipped) and returns the index just after it.
+fn blank_quoted(c: &[char], mut i: usize, quote: char, out: &mut String) -> usize {
+    out.push(' ');
+    i += 1;
+    while i < c.len() && c[i] != quote {
+        if c[i] == '\\' {
+            out.push(' ');
+            i += 1;
+        }
+        if i < c.len() {
+            blank(out, c[i]);
+            i += 1;
+        }
+    }
+    out.push(' ');
+    i + 1
 }
 
 fn is_ident(c: char) -> bool {

@@ -75,6 +75,49 @@ fn modules_import_only_from_lower_layers_and_files_form_no_cycle() {
 
 /// The reader on small inputs: comments, strings and char literals go,
 /// lifetimes stay; `use` trees expand.
+/// The checker itself fails where it must: a planted upward edge (spectra
+/// → render), a module missing from [`LAYERS`] and a two-file cycle inside
+/// one module are each reported with their file and line.
+#[test]
+fn planted_violations_are_reported() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let src = dir.path().join("src");
+    fs::create_dir_all(src.join("render")).unwrap();
+    let files = [
+        (
+            "lib.rs",
+            "pub mod spectra;\npub mod render;\npub mod stray;\n",
+        ),
+        ("spectra.rs", "use crate::render::a::A;\npub struct S;\n"),
+        ("stray.rs", "pub struct T;\n"),
+        ("render/mod.rs", "pub mod a;\npub mod b;\n"),
+        (
+            "render/a.rs",
+            "use super::b::B;\nuse crate::stray::T;\npub struct A;\n",
+        ),
+        ("render/b.rs", "use super::a::A;\npub struct B;\n"),
+    ];
+    for (name, text) in files {
+        fs::write(src.join(name), text).unwrap();
+    }
+    let tree = ModuleTree::read(dir.path());
+    let edges = tree.edges();
+    let layers = layer_violations(&tree, &edges).join("\n");
+    assert!(
+        layers.contains("src/spectra.rs:1"),
+        "upward edge not reported:\n{layers}"
+    );
+    assert!(
+        layers.contains("src/render/a.rs:2"),
+        "unlisted module not reported:\n{layers}"
+    );
+    let cycles = cycles(&tree, &edges).join("\n");
+    assert!(
+        cycles.contains("src/render/a.rs") && cycles.contains("src/render/b.rs"),
+        "file cycle not reported:\n{cycles}"
+    );
+}
+
 #[test]
 fn reader_strips_comments_and_expands_use_trees() {
     let text = "use a::{b, c::{d, self}}; // crate::x\n/* super::y /* nested */ */ let s = \"crate::z\"; let c = '\"'; fn f<'a>(_: &'a str) {}\nr#\"crate::w\"#;";

@@ -163,10 +163,10 @@ fn render_with<C: Channels + Send + Sync, O: Output<C = C>>(
     progress: &(dyn Fn(u64) + Sync),
 ) -> Result<Frame, String> {
     let shading = scene.render.shading;
-    let (meshes, exact) = geometry(scene, &camera.view, shading == Shading::Phong)?;
+    let (meshes, shapes) = geometry(scene, &camera.view, shading == Shading::Phong)?;
     let world = World {
         meshes,
-        exact,
+        shapes,
         lightings,
         optics,
         background: background_channels,
@@ -201,8 +201,8 @@ fn render_with<C: Channels + Send + Sync, O: Output<C = C>>(
                 let j = j as u32;
                 // The shapes the row's fan may meet, then each span's among them.
                 let row_fan = camera.fan(0, w - 1, j);
-                let row_near: Vec<usize> = (0..world.exact.len())
-                    .filter(|&k| world.exact[k].may_meet(&row_fan))
+                let row_near: Vec<usize> = (0..world.shapes.len())
+                    .filter(|&k| world.shapes[k].may_meet(&row_fan))
                     .collect();
                 let mut near: Vec<usize> = Vec::with_capacity(row_near.len());
                 let mut hits: [Option<Hit>; SPAN] = [None; SPAN];
@@ -226,7 +226,7 @@ fn render_with<C: Channels + Send + Sync, O: Output<C = C>>(
                         row_near
                             .iter()
                             .copied()
-                            .filter(|&k| world.exact[k].may_meet(&fan)),
+                            .filter(|&k| world.shapes[k].may_meet(&fan)),
                     );
                     for (i, hit) in (i0..).zip(hits.iter_mut().take(span.len())) {
                         let (o, d, t0, t1) = camera.ray(i, j);
@@ -323,10 +323,10 @@ pub fn render_spectra(
         }
         None => vec![0.0; n],
     };
-    let (meshes, exact) = geometry(scene, &camera.view, true)?;
+    let (meshes, shapes) = geometry(scene, &camera.view, true)?;
     let world = World {
         meshes,
-        exact,
+        shapes,
         lightings,
         optics,
         background: background.clone(),

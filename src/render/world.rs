@@ -77,8 +77,8 @@ impl<C: Channels> Spectrum<C> {
 /// `C`.
 pub(super) struct World<C> {
     pub meshes: Vec<Mesh>,
-    /// Exact spheres, quads and boxes (phong shading).
-    pub exact: Vec<AnalyticShape>,
+    /// Analytic spheres, quads and boxes, intersected exactly (phong shading).
+    pub shapes: Vec<AnalyticShape>,
     pub lightings: Vec<Lighting<C>>,
     pub optics: Vec<Optics<C>>,
     /// What rays that hit nothing see.
@@ -88,7 +88,7 @@ pub(super) struct World<C> {
 
 impl<C: Channels> World<C> {
     pub fn hit(&self, o: DVec3, d: DVec3, t_min: f64, t_max: f64) -> Option<Hit> {
-        self.hit_among(o, d, (t_min, t_max), 0..self.exact.len())
+        self.hit_among(o, d, (t_min, t_max), 0..self.shapes.len())
     }
 
     /// [`hit`](Self::hit) with only the exact shapes `exact` (indices)
@@ -111,13 +111,13 @@ impl<C: Channels> World<C> {
         // The exact shapes' hit is built once, for the nearest.
         let mut nearest = None;
         for i in exact {
-            if let Some(c) = self.exact[i].crossing(o, d, t_min, far) {
+            if let Some(c) = self.shapes[i].crossing(o, d, t_min, far) {
                 far = c.0;
                 nearest = Some((i, c));
             }
         }
         match nearest {
-            Some((i, c)) => Some(self.exact[i].hit_at(d, c)),
+            Some((i, c)) => Some(self.shapes[i].hit_at(d, c)),
             None => best,
         }
     }
@@ -128,7 +128,7 @@ impl<C: Channels> World<C> {
     fn occluded(&self, o: DVec3, d: DVec3, (t_min, t_max): (f64, f64), mask: u64) -> bool {
         self.meshes.iter().any(|m| m.occludes(o, d, t_min, t_max))
             || self
-                .exact
+                .shapes
                 .iter()
                 .enumerate()
                 .any(|(k, s)| (k >= 64 || mask >> k & 1 == 1) && s.occludes(o, d, t_min, t_max))
@@ -145,7 +145,7 @@ impl<C: Channels> World<C> {
         let Some(lighting) = self.lightings.first() else {
             return masks;
         };
-        if !self.shadows || self.exact.len() > 64 || !(centre.is_finite() && radius.is_finite()) {
+        if !self.shadows || self.shapes.len() > 64 || !(centre.is_finite() && radius.is_finite()) {
             return masks;
         }
         for (i, mask) in masks.iter_mut().enumerate().take(lighting.lights.len()) {
@@ -167,7 +167,7 @@ impl<C: Channels> World<C> {
                 centre + span * t
             };
             *mask = 0;
-            for (k, s) in self.exact.iter().enumerate() {
+            for (k, s) in self.shapes.iter().enumerate() {
                 let (c, r) = s.bounding_sphere();
                 let reach = r + radius;
                 let slack = 1e-9 * (c.length() + reach + at.length());
@@ -310,7 +310,7 @@ mod tests {
             .expect("valid lights");
             let world = World {
                 meshes: Vec::new(),
-                exact,
+                shapes: exact,
                 lightings: vec![lighting],
                 optics: Vec::new(),
                 background: [0.0; 3],
@@ -329,7 +329,7 @@ mod tests {
                 let p = centre + dir * radius * u(0.0, 1.0);
                 for (i, &mask) in masks.iter().enumerate().take(lights.len()) {
                     let (d, dist) = lighting.shadow_ray(i, p);
-                    for (k, s) in world.exact.iter().enumerate() {
+                    for (k, s) in world.shapes.iter().enumerate() {
                         if s.occludes(p, d, 1e-9, dist) {
                             blocked += 1;
                             assert!(

@@ -99,11 +99,46 @@ impl ColourMatchingFunctions {
     pub fn z_bar(&self) -> &[f64] {
         &self.xyz[2]
     }
+
+    /// [x̄, ȳ, z̄] at `wavelength` nm, linearly interpolated between the
+    /// table's samples; zero outside the table's range (and for NaN).
+    pub fn linear_at(&self, wavelength: f64) -> [f64; 3] {
+        let (start, end) = (self.shape.start(), self.shape.end());
+        if !(wavelength >= start && wavelength <= end) {
+            return [0.0; 3];
+        }
+        let x = (wavelength - start) / self.shape.interval();
+        let i = x.floor();
+        let f = x - i;
+        let i = i as usize;
+        self.components().map(|c| {
+            if i + 1 >= c.len() {
+                c[c.len() - 1]
+            } else {
+                c[i] * (1.0 - f) + c[i + 1] * f
+            }
+        })
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn linear_at_interpolates_inside_and_is_zero_outside() {
+        let c = Observer::Cie1931.cmfs();
+        let (x, y) = (c.x_bar(), c.y_bar());
+        // 555.25 nm: a quarter of the way from the 555 to the 556 nm sample.
+        let k = 555 - 360;
+        let v = c.linear_at(555.25);
+        assert_eq!(v[0], x[k] * 0.75 + x[k + 1] * 0.25);
+        assert_eq!(c.linear_at(360.0)[1], y[0]);
+        assert_eq!(c.linear_at(830.0)[1], y[y.len() - 1]);
+        assert_eq!(c.linear_at(359.9), [0.0; 3]);
+        assert_eq!(c.linear_at(830.1), [0.0; 3]);
+        assert_eq!(c.linear_at(f64::NAN), [0.0; 3]);
+    }
 
     #[test]
     fn components_by_index_and_all_three() {

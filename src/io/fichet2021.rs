@@ -177,7 +177,6 @@ pub fn read(path: &Path) -> std::result::Result<SpectralImage, String> {
 pub fn weights_for(wavelengths: &[f64]) -> Vec<[f64; 3]> {
     let n = wavelengths.len();
     let cmfs = Observer::Cie1931.cmfs();
-    let start = cmfs.shape().start();
     let d65 = data::illuminant("D65").expect("D65 is built in");
     let (dl, dv) = (d65.wavelengths(), d65.values());
     let d65_at = |l: f64| {
@@ -203,33 +202,12 @@ pub fn weights_for(wavelengths: &[f64]) -> Vec<[f64; 3]> {
             (wavelengths[k + 1] - wavelengths[k - 1]) / 2.0
         }
     };
-    let in_range = |l: f64| l >= start && l <= start + (cmfs.x_bar().len() - 1) as f64;
     let raw: Vec<[f64; 3]> = (0..n)
-        .map(|k| {
-            let l = wavelengths[k];
-            if !in_range(l) {
-                return [0.0; 3];
-            }
-            [cmfs.x_bar(), cmfs.y_bar(), cmfs.z_bar()]
-                .map(|c| interpolate_cmf(c, start, l) * width(k))
-        })
+        .map(|k| cmfs.linear_at(wavelengths[k]).map(|v| v * width(k)))
         .collect();
     let y: f64 = (0..n).map(|k| d65_at(wavelengths[k]) * raw[k][1]).sum();
     let y = if y > 0.0 { y } else { 1.0 };
     raw.iter().map(|w| w.map(|v| v / y)).collect()
-}
-
-/// A CMF table starting at `start` nm with 1 nm steps, linearly
-/// interpolated at `l` nm (its last value past the end).
-pub(crate) fn interpolate_cmf(cmf: &[f64], start: f64, l: f64) -> f64 {
-    let x = l - start;
-    let i = x.floor();
-    let f = x - i;
-    let i = i as usize;
-    if i + 1 >= cmf.len() {
-        return *cmf.last().unwrap_or(&0.0);
-    }
-    cmf[i] * (1.0 - f) + cmf[i + 1] * f
 }
 
 #[cfg(test)]

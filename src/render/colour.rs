@@ -21,7 +21,6 @@ use super::scene::{ColourSpec, Upsampling};
 use crate::colorimetry::Observer;
 use crate::colorimetry::blackbody::sd_blackbody;
 use crate::data;
-use crate::io::fichet2021::interpolate_cmf;
 use crate::models::rgb::{RgbColourspace, colourspace};
 use crate::recovery::jakob2019::Jakob2019;
 use crate::recovery::{Method, upsample};
@@ -61,13 +60,8 @@ impl SpectralContext {
         let shape = SpectralShape::new(380.0 + step / 2.0, 780.0 - step / 2.0, step)
             .map_err(|e| to_err("wavelengths", e))?;
         let cmfs = Observer::Cie1931.cmfs();
-        let start = cmfs.shape().start();
         let raw: Vec<[f64; 3]> = (0..shape.len())
-            .map(|k| {
-                let l = shape.wavelength(k);
-                [cmfs.x_bar(), cmfs.y_bar(), cmfs.z_bar()]
-                    .map(|c| interpolate_cmf(c, start, l) * step)
-            })
+            .map(|k| cmfs.linear_at(shape.wavelength(k)).map(|v| v * step))
             .collect();
         let d65 = data::illuminant("D65")
             .and_then(|s| s.align(shape))
